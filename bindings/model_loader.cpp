@@ -30,6 +30,7 @@ SpringModel read_spring(lua::Table t) {
   s.rest_length_m = t.number("rest_length_m");
   s.travel_m = t.number("travel_m");
   s.stop_bounce = t.number_or("stop_bounce", 0.0);
+  s.friction_n = t.number_or("friction_n", 0.0);
   s.stop_stiffness_npm = t.number_or("stop_stiffness_npm", s.stop_stiffness_npm);
   t.reject_unknown();
   return s;

@@ -51,6 +51,14 @@ void read_native(lua::Table t, NativeConfig& n) {
   }
 }
 
+void read_failure(lua::Table t, FailureConfig& f) {
+  for (const std::string& key : t.keys()) {
+    std::string error;
+    if (!set_failure_value(f, "failure." + key, read_value(t, key), error))
+      t.fail(key, error.find("unknown") == 0 ? "is not a known field (misspelt?)" : error);
+  }
+}
+
 void read_initial(lua::Table t, Scenario& s) {
   InitialPose& p = s.sim.initial;
   p.x_m = t.number_or("x_m", 0.0);
@@ -166,6 +174,7 @@ Scenario load_scenario(const std::string& path) {
   if (root.has("friction") && s.sim.ground_friction < 0) root.fail("friction", "must be >= 0");
   if (root.has("native")) read_native(root.table("native"), s.sim.native);
   if (root.has("initial")) read_initial(root.table("initial"), s);
+  if (root.has("failure")) read_failure(root.table("failure"), s.failure);
   if (root.has("params")) {
     lua::Table params = root.table("params");
     for (const std::string& key : params.keys()) s.params[key] = read_value(params, key);

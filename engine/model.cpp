@@ -58,6 +58,7 @@ void check_leg(const Checker& c, const LegModel& leg, const std::string& p) {
   if (s.travel_m >= s.rest_length_m)
     c.fail(p + ".spring.travel_m", "must be shorter than rest_length_m", s.travel_m);
   c.fraction(p + ".spring.stop_bounce", s.stop_bounce);
+  c.non_negative(p + ".spring.friction_n", s.friction_n);
   c.positive(p + ".spring.stop_stiffness_npm", s.stop_stiffness_npm);
   c.positive(p + ".toe.radius_m", leg.toe.radius_m);
   c.non_negative(p + ".toe.friction", leg.toe.friction);

@@ -34,6 +34,7 @@ struct SpringModel {
   double travel_m = 0;              // m, compression allowed before the lower stop
   double stop_bounce = 0;           // 0..1, restitution of the mechanical stops
   double stop_stiffness_npm = 1e5;  // N/m, stiffness of the stops' contact
+  double friction_n = 0;            // N, Coulomb friction in the prismatic joint (§2.5.1)
 };
 
 struct ToeModel {

@@ -156,6 +156,10 @@ Physics::Physics(const Model& model, double ground_friction)
     dJointSetSliderAxis(L.slider, 0, -1, 0);
     dJointSetSliderParam(L.slider, dParamLoStop, -leg.spring.travel_m);
     dJointSetSliderParam(L.slider, dParamHiStop, 0.0);
+    if (leg.spring.friction_n > 0) {  // Coulomb friction: a motor holding zero velocity
+      dJointSetSliderParam(L.slider, dParamVel, 0.0);
+      dJointSetSliderParam(L.slider, dParamFMax, leg.spring.friction_n);
+    }
     L.stop_damping_nspm = restitution_damping(leg.spring.stop_stiffness_npm, leg.lower.mass_kg,
                                               leg.spring.stop_bounce);
 

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "engine/error.h"
+#include "engine/gait_failure.h"
 #include "engine/log_writer.h"
 #include "engine/simulator.h"
 
@@ -109,13 +110,21 @@ class Progress {
   bool shown_ = false;
 };
 
-// A crash is the body touching the ground or the run diverging, except in a sequence
-// with a final posture, where lying down is the point.
+// A crash is a failed gait (engine/gait_failure.h) or a diverged run, except in a
+// sequence with a final posture, where lying down is the point.
 void settle_crash_and_posture(const Scenario& sc, const Model& model, const State& state,
-                              Summary& summary) {
-  summary.crashed = state.crashed || summary.diverged;
+                              const FailureState& failure, Summary& summary) {
+  summary.crashed = failure.failed || summary.diverged;
   summary.crash_time_s =
-      state.crashed ? state.crash_time_s : (summary.diverged ? summary.stopped_at_s : -1);
+      failure.failed ? failure.time_s : (summary.diverged ? summary.stopped_at_s : -1);
+  summary.crash_reason =
+      failure.failed ? failure.reason : (summary.diverged ? "the simulation diverged" : "");
+  summary.max_abs_pitch_deg = failure.max_abs_pitch_deg;
+  for (size_t i = 0; i < summary.legs.size() && i < failure.legs.size(); ++i) {
+    summary.legs[i].longest_swing_contact_s = failure.legs[i].longest_swing_contact_s;
+    const double td = failure.legs[i].min_touchdown_deg;
+    summary.legs[i].min_touchdown_deg = td < 1e8 ? td : NAN;
+  }
   summary.posture = check_posture(sc.final_posture, model, state);
   if (summary.posture.checked && state.crashed && !summary.diverged) {
     char at[96];
@@ -124,7 +133,19 @@ void settle_crash_and_posture(const Scenario& sc, const Model& model, const Stat
     summary.notes.push_back(at);
     summary.crashed = false;
     summary.crash_time_s = -1;
+    summary.crash_reason.clear();
   }
+}
+
+// Gait failures are looked for in running scenarios; a sequence that states its final
+// posture lies down on purpose.
+FailureConfig failure_config(const Scenario& sc) {
+  FailureConfig f = sc.failure;
+  if (sc.final_posture.declared) {
+    f.detect = false;
+    f.stop_after_s = -1;
+  }
+  return f;
 }
 
 }  // namespace
@@ -143,6 +164,9 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
   Simulator sim = make_simulator(sc, model);
   SummaryRecorder recorder(model);
   TurnRecorder turn(model);
+  TouchdownRecorder touchdowns(model);
+  const FailureConfig failure_cfg = failure_config(sc);
+  FailureState failure;
   check_posture(sc.final_posture, model, sim.state());  // a misspelt leg fails before the run
 
   std::unique_ptr<LogWriter> log;
@@ -168,12 +192,25 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
       sim.tick(controller, cmd);
       recorder.record(sim.last_tick(), cmd);
       turn.record(sim.last_tick(), cmd);
+      touchdowns.record(sim.last_tick(), cmd);
+      update_failure(model, failure_cfg, sim.config().control_dt_s, sim.state(), failure);
       if (log && k % log_every == 0) log->write(sim.last_tick(), cmd);
       if (opt.on_tick) opt.on_tick(sim);
       if ((k & 255) == 0) progress.update(sim.state().t_s, sc.duration_s);
       if (opt.stop_requested && opt.stop_requested->load(std::memory_order_relaxed)) {
         summary.interrupted = true;
         summary.stopped_at_s = sim.state().t_s;
+        break;
+      }
+      if (failure.failed && failure_cfg.stop_after_s >= 0 &&
+          sim.state().t_s >= failure.time_s + failure_cfg.stop_after_s - 1e-9) {
+        summary.stopped_at_s = sim.state().t_s;
+        char note[128];
+        std::snprintf(note, sizeof note,
+                      "stopped at t = %.3f s, %.3g s after the gait failed "
+                      "(failure.stop_after_s; < 0 runs to the end)",
+                      sim.state().t_s, failure_cfg.stop_after_s);
+        summary.notes.push_back(note);
         break;
       }
     }
@@ -200,7 +237,10 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
   summary.slip_prevention = sim.config().native.slip_prevention;
   recorder.finish(summary);
   turn.finish(summary.turn);
-  settle_crash_and_posture(sc, model, sim.state(), summary);
+  summary.touchdown_angles = touchdowns.finish(0.5 * sim.state().t_s);
+  summary.failure_detection = failure_cfg.detect;
+  summary.pitch_limit_deg = pitch_limit_deg(model, failure_cfg);
+  settle_crash_and_posture(sc, model, sim.state(), failure, summary);
   if (const long n = Physics::solver_messages() - solver_messages_before)
     summary.notes.push_back("ODE reported " + std::to_string(n) +
                             " solver warning(s) (LCP internal error); usually harmless");

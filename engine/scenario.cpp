@@ -27,12 +27,26 @@ bool need(bool ok, const std::string& name, const char* what, std::string& error
   return ok;
 }
 
+// A numeric setting and its allowed range (lo, hi].
+struct Number {
+  const char* name;
+  double* field;
+  double lo, hi;
+  const char* what = "a number in range";
+};
+
+bool set_number(const Number& num, const ParamValue& v, std::string& error) {
+  double d = 0;
+  if (!need(as_number(v, d) && d > num.lo && d <= num.hi, num.name, num.what, error)) return false;
+  *num.field = d;
+  return true;
+}
+
 }  // namespace
 
 bool set_native_value(NativeConfig& n, const std::string& name, const ParamValue& v,
                       std::string& error) {
   SlipDetectConfig& sd = n.slip_detect;
-  double d = 0;
   if (name == "native.motor_model")
     return need(as_flag(v, n.motor_model), name, "true or false", error);
   if (name == "native.slip_prevention")
@@ -46,11 +60,6 @@ bool set_native_value(NativeConfig& n, const std::string& name, const ParamValue
     return need(word && parse_slip_method(*word, sd.method), name, "off, hip_rate or acceleration",
                 error);
   }
-  struct Number {
-    const char* name;
-    double* field;
-    double lo, hi;  // allowed (lo, hi]
-  };
   const Number numbers[] = {
       {"native.slip_safety", &n.slip_safety, 0, 1},
       {"native.slip_friction", &n.slip_friction, -1e-12, 1e9},
@@ -59,13 +68,26 @@ bool set_native_value(NativeConfig& n, const std::string& name, const ParamValue
       {"native.dynamic_friction_ratio", &sd.dynamic_friction_ratio, 0, 1},
       {"native.sensor_seed", &n.sensor_seed, 0, 4e9},
   };
-  for (const Number& num : numbers) {
-    if (name != num.name) continue;
-    if (!need(as_number(v, d) && d > num.lo && d <= num.hi, name, "a number in range", error))
-      return false;
-    *num.field = d;
-    return true;
-  }
+  for (const Number& num : numbers)
+    if (name == num.name) return set_number(num, v, error);
+  error = "unknown setting '" + name + "'";
+  return false;
+}
+
+bool set_failure_value(FailureConfig& f, const std::string& name, const ParamValue& v,
+                       std::string& error) {
+  if (name == "failure.detect") return need(as_flag(v, f.detect), name, "true or false", error);
+  const Number numbers[] = {
+      {"failure.stop_after_s", &f.stop_after_s, -1e300, 1e300,
+       "a number of seconds (< 0: run to the end)"},
+      {"failure.pitch_limit_deg", &f.pitch_limit_deg, -1e300, 180,
+       "a number of degrees up to 180 (< 0: the model's own bound)"},
+      {"failure.behind_deg", &f.behind_deg, -1e-12, 90, "a number of degrees from 0 to 90"},
+      {"failure.stub_s", &f.stub_s, 0, 10, "a number of seconds above 0, at most 10"},
+      {"failure.drag_s", &f.drag_s, 0, 10, "a number of seconds above 0, at most 10"},
+  };
+  for (const Number& num : numbers)
+    if (name == num.name) return set_number(num, v, error);
   error = "unknown setting '" + name + "'";
   return false;
 }
@@ -74,6 +96,7 @@ bool set_scenario_value(Scenario& s, const std::string& name, const ParamValue& 
                         std::string& error) {
   double d = 0;
   if (name.rfind("native.", 0) == 0) return set_native_value(s.sim.native, name, v, error);
+  if (name.rfind("failure.", 0) == 0) return set_failure_value(s.failure, name, v, error);
   if (name == "friction") {
     if (!need(as_number(v, d) && d >= 0, name, "a number >= 0", error)) return false;
     s.sim.ground_friction = d;
@@ -139,7 +162,13 @@ std::vector<std::string> settable_names(const Scenario& s) {
                                     "native.sensor_seed",
                                     "initial.vx_mps",
                                     "initial.height_m",
-                                    "initial.pitch_deg"};
+                                    "initial.pitch_deg",
+                                    "failure.detect",
+                                    "failure.stop_after_s",
+                                    "failure.pitch_limit_deg",
+                                    "failure.behind_deg",
+                                    "failure.stub_s",
+                                    "failure.drag_s"};
   for (const auto& p : s.params) names.push_back(p.first);
   return names;
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/gait_failure.h"
 #include "engine/param.h"
 #include "engine/posture.h"
 #include "engine/simulator.h"
@@ -29,6 +30,7 @@ struct Scenario {
   std::map<std::string, ParamValue> params;       // handed to the controller
   std::vector<ScenarioEvent> events;              // sorted by time
   PostureCheck final_posture;                     // a sequence's end (engine/posture.h)
+  FailureConfig failure;                          // when the gait has failed (gait_failure.h)
 };
 
 // Applies one "name=value" change (from --set or an event) to the scenario's
@@ -47,6 +49,11 @@ constexpr double kMaxStartHeight_m = 100;
 inline bool valid_start_height(double height_m) {
   return height_m > 0 && height_m <= kMaxStartHeight_m;
 }
+
+// Applies a "failure.<name>" change. Returns false (with a message) when the name or
+// the value is wrong.
+bool set_failure_value(FailureConfig& failure, const std::string& name, const ParamValue& value,
+                       std::string& error);
 
 // Names a user may set, for error messages.
 std::vector<std::string> settable_names(const Scenario& scenario);

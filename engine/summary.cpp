@@ -232,11 +232,15 @@ std::string summary_json(const Summary& s) {
   }
   o << "  \"crashed\": " << (s.crashed ? "true" : "false") << ",\n";
   o << "  \"crash_time_s\": " << (s.crash_time_s >= 0 ? num(s.crash_time_s) : "null") << ",\n";
+  o << "  \"crash_reason\": " << (s.crashed ? json_string(s.crash_reason) : "null") << ",\n";
+  o << "  \"failure_detection\": " << (s.failure_detection ? "true" : "false") << ",\n";
+  o << "  \"max_abs_pitch_deg\": " << num(s.max_abs_pitch_deg) << ",\n";
+  o << "  \"pitch_limit_deg\": " << num(s.pitch_limit_deg) << ",\n";
   o << "  \"diverged\": " << (s.diverged ? "true" : "false") << ",\n";
   o << "  \"error\": " << (s.error.empty() ? "null" : json_string(s.error)) << ",\n";
   o << "  \"stopped_at_s\": " << (s.stopped_at_s >= 0 ? num(s.stopped_at_s) : "null") << ",\n";
   o << "  \"interrupted\": " << (s.interrupted ? "true" : "false") << ",\n";
-  o << turn_json(s.turn) << posture_json(s.posture);
+  o << turn_json(s.turn) << posture_json(s.posture) << touchdown_json(s.touchdown_angles);
   o << "  \"touchdowns\": {";
   for (size_t i = 0; i < s.legs.size(); ++i)
     o << (i ? ", " : "") << json_string(s.legs[i].name) << ": " << s.legs[i].touchdowns;
@@ -252,6 +256,8 @@ std::string summary_json(const Summary& s) {
       << ", \"slip_events\": " << l.slip_events
       << ", \"slip_distance_m\": " << num(l.slip_distance_m)
       << ", \"recovery_fraction\": " << num(l.recovery_fraction)
+      << ", \"longest_swing_contact_s\": " << num(l.longest_swing_contact_s)
+      << ", \"min_touchdown_deg\": " << num(l.min_touchdown_deg)
       << ", \"detection\": {\"hip_rate\": " << detection_json(l, 0)
       << ", \"acceleration\": " << detection_json(l, 1) << "}"
       << ", \"stance_durations_s\": " << num_list(l.stance_durations_s) << "}"
@@ -279,8 +285,8 @@ std::string summary_paragraph(const Summary& s, const std::string& out_dir) {
   o << ".";
   o << turn_sentence(s.turn) << posture_sentence(s.posture);
   if (s.crashed) {
-    std::snprintf(buf, sizeof buf, " CRASHED: the body touched the ground at t = %.3f s.",
-                  s.crash_time_s);
+    std::snprintf(buf, sizeof buf, " CRASHED at t = %.3f s: %s.", s.crash_time_s,
+                  s.crash_reason.c_str());
     o << buf;
   } else {
     o << " No crash.";

@@ -9,6 +9,7 @@
 #include "engine/model.h"
 #include "engine/posture.h"
 #include "engine/state.h"
+#include "engine/touchdown_metrics.h"
 #include "engine/turn_metrics.h"
 
 namespace scout {
@@ -31,6 +32,8 @@ struct LegSummary {
   int found_events[2] = {0, 0};
   double precision[2] = {1, 1};
   double recall[2] = {1, 1};
+  double longest_swing_contact_s = 0;  // s, longest toe contact while sweeping forward in flight
+  double min_touchdown_deg = 0;        // deg, leg angle of the most-behind sensed touchdown
 };
 
 struct Summary {
@@ -56,15 +59,20 @@ struct Summary {
   bool has_desired_speed = false;     // the controller logged ctl_desired_speed_mps
   double speed_error_mps = 0;         // m/s, mean (desired - actual) over the second half
   double speed_abs_error_mps = 0;     // m/s, mean |desired - actual| over the second half
-  bool crashed = false;               // body touched the ground, or the run diverged
+  bool crashed = false;               // the gait failed (engine/gait_failure.h) or the run diverged
   double crash_time_s = -1;           // s
+  std::string crash_reason;           // what failed first (empty: no crash)
+  double max_abs_pitch_deg = 0;       // deg, over the run
+  double pitch_limit_deg = 0;         // deg, the bound a failure is judged by
+  bool failure_detection = true;      // gait failures were looked for (off: torso contact only)
   bool diverged = false;
   std::string error;         // empty when the run finished
   double stopped_at_s = -1;  // s, when an error or an interruption stopped the run
   bool interrupted = false;  // stopped early on request (Ctrl-C): outputs cover up to then
   bool motor_model = false, slip_prevention = false;
   std::vector<LegSummary> legs;
-  TurnSummary turn;                // heading, roll and the turn (3D models)
+  std::vector<TouchdownAngles> touchdown_angles;  // commanded vs achieved, second half
+  TurnSummary turn;                               // heading, roll and the turn (3D models)
   PostureResult posture;           // a sequence's final posture (when the scenario states one)
   std::vector<std::string> notes;  // warnings worth a user's attention
 };

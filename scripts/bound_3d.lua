@@ -36,7 +36,7 @@ local function keys_for(name)
   local k = keys[name]
   if not k then
     k = { touchdown = "touchdown_" .. name .. "_deg", torque = "stance_torque_" .. name .. "_nm",
-          delta = "sync_" .. name .. "_nm" }
+          delta = "sync_" .. name .. "_nm", target = "target_leg_" .. name .. "_deg" }
     keys[name] = k
   end
   return k
@@ -99,6 +99,7 @@ function C.control(robot, cmd, p)
     end
     cmd[a.name].torque_nm, cmd[b.name].torque_nm = ta, tb
     cmd.log[k.delta] = d
+    cmd.log[k.target] = p[k.touchdown]  -- for the summary's touchdown_angles
   end
   cmd.log.turning = turn.state == "turning"
   cmd.log.turn_strides = turn.done or 0

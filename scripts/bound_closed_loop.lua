@@ -29,7 +29,7 @@ local function keys_for(name)
   if not k then
     k = {
       offset = "offset_" .. name .. "_m", torque = "stance_torque_" .. name .. "_nm",
-      kp_speed = "kp_speed_" .. name .. "_nspm", angle = "gamma_d_" .. name .. "_deg",
+      kp_speed = "kp_speed_" .. name .. "_nspm", angle = "target_leg_" .. name .. "_deg",
       jump_offset = "jump_offset_" .. name .. "_m", jump_torque = "jump_torque_" .. name .. "_nm",
     }
     keys[name] = k

@@ -31,6 +31,8 @@ local function keys_for(name)
 end
 
 function C.init(robot, p)
+  local kind = p.angle_mode == "hip" and "target_hip_" or "target_leg_"
+  for _, leg in ipairs(robot.legs) do keys_for(leg.name).target = kind .. leg.name .. "_deg" end
   assert(p.angle_mode == "leg" or p.angle_mode == "hip",
          "angle_mode must be 'leg' or 'hip' (got " .. tostring(p.angle_mode) .. ")")
   for _, leg in ipairs(robot.legs) do
@@ -56,6 +58,7 @@ function C.control(robot, cmd, p)
                         p.kd_nms_per_rad)
     end
     cmd[leg.name].torque_nm = torque
+    cmd.log[k.target] = p[k.touchdown]  -- for the summary's touchdown_angles
   end
 end
 

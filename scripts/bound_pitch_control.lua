@@ -68,6 +68,7 @@ local function place(robot, leg, p, cmd)
   local offset = raibert.offset_m(p.k_x_s, speed, p.desired_speed_mps, p["offset_" .. leg.name .. "_m"])
   local x = raibert.toe_ahead_m(speed, m.timer:expected_s(leg), offset)
   local gamma = raibert.leg_angle_rad(x, leg.rest_length_m)
+  cmd.log["target_leg_" .. leg.name .. "_deg"] = gamma * units.rad
   return servo.pd(servo.hip_for_leg_angle(gamma, robot.pitch_rad), leg.hip_angle_rad,
                   leg.hip_rate_radps, p.kp_nm_per_rad, p.kd_nms_per_rad)
 end

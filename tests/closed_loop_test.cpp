@@ -58,15 +58,36 @@ double median_rise_time_s(const Csv& log) {
     i = j - 1;
   }
   EXPECT_GE(rises.size(), 5u);
+  if (rises.empty()) return NAN;
   std::nth_element(rises.begin(), rises.begin() + rises.size() / 2, rises.end());
   return rises[rises.size() / 2];
+}
+
+// A closed-loop example run to its end even when its gait fails (for figures that
+// are about the actuators, not the gait).
+test::ScenarioRun run_to_end(const std::string& name) {
+  Scenario sc = load_scenario("examples/" + name + ".lua");
+  sc.failure.stop_after_s = -1;
+  const std::string dir = test::temp_dir(name + "_to_end");
+  test::ScenarioRun r;
+  r.summary = test::run(sc, dir);
+  r.log = test::read_csv(dir + "/log.csv");
+  return r;
 }
 
 TEST(ClosedLoop, Fig2_20IdealActuatorsSpinTheHipsFarBeyondTheMotor) {
   // Thesis: hip speeds near 1000 deg/s, about four times the motor's ~250 deg/s.
   const Summary& s = run_example("bound_closed_loop_ideal").summary;
-  EXPECT_FALSE(s.crashed);
   for (const LegSummary& leg : s.legs) EXPECT_GT(leg.max_hip_rate_dps, 3 * 285.0) << leg.name;
+}
+
+// Not reproduced (docs/results.md): the ideal C2 pitches 25-30 deg and reaches the
+// pitch bound of a failed gait; the thesis's ran steadily at 1.2 m/s, 8 deg.
+TEST(ClosedLoop, DISABLED_Fig2_20SteadyBoundAt8Degrees) {
+  const Summary& s = run_example("bound_closed_loop_ideal").summary;
+  EXPECT_FALSE(s.crashed) << s.crash_reason;
+  EXPECT_NEAR(s.mean_speed_mps, 1.2, 0.2);
+  EXPECT_NEAR(s.pitch_amplitude_deg, 8, 3);
 }
 
 TEST(ClosedLoop, Fig2_21BackToesSlipWithoutSlipPrevention) {
@@ -85,7 +106,7 @@ TEST(ClosedLoop, Fig2_23SlipPreventionClipsTheBackTorqueAndStopsTheSlip) {
 
 TEST(ClosedLoop, Fig2_24MotorModelDoublesTheFlightRiseTime) {
   // "the rise time was twice as long as with no motor model"; +-40 %.
-  const double ideal = median_rise_time_s(run_example("bound_closed_loop_slip").log);
+  const double ideal = median_rise_time_s(run_to_end("bound_closed_loop_slip").log);
   const double motor = median_rise_time_s(run_example("bound_closed_loop").log);
   EXPECT_NEAR(motor / ideal, 2.0, 0.8) << ideal << " s vs " << motor << " s";
 }

@@ -22,6 +22,7 @@ struct SlipRun {
 SlipRun run_kicks(const std::string& name, bool recovery) {
   Scenario sc = load_scenario("examples/induced_slip.lua");
   sc.sim.native.slip_detect.recovery = recovery;
+  sc.failure.stop_after_s = -1;  // the log covers both kicks even if a run fails
   const std::string dir = test::temp_dir(name);
   SlipRun r;
   r.summary = test::run(sc, dir);
