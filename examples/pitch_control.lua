@@ -2,21 +2,25 @@
 -- desired speed 1.2 m/s, pitch reference amplitude A = 5 deg over the last
 -- (1 - X) = 30 % of each unloading. Thesis: pitch amplitude near 5 deg, speed error
 -- about 0.25 m/s. ctl_state is the machine's state (1..6), ctl_unexpected counts
--- transitions it did not expect.
+-- transitions it did not expect. It starts from rest as the open-loop bound C1 and
+-- switches to this controller at 3 s, as the C2 examples do (bound_closed_loop.lua);
+-- figures over the second half (6-12 s).
 return {
   description = "Closed-loop bound with pitch control (Fig. 2-30)",
   model = "models/scout2_planar.lua",
   controller = "scripts/bound_pitch_control.lua",
-  duration_s = 10,
+  duration_s = 12,
   friction = 0.45,
   native = { motor_model = true, slip_prevention = true },
-  initial = { hip_deg = { front = 20, back = 15 } },
+  initial = { hip_deg = { front = 22, back = 18 } },
   params = {
     desired_speed_mps = 1.2,
     kp_speed_front_nspm = 400, kp_speed_back_nspm = 1500,
     pitch_amplitude_deg = 5, speed_fraction = 0.7,
     kp_pitch_nm_per_rad = 300, kd_pitch_nms_per_rad = 20,
-    offset_front_m = 0.07, offset_back_m = 0.04, k_x_s = 0.0,
+    offset_front_m = 0.07, offset_back_m = 0.04, k_x_s = 0.1,
     kp_nm_per_rad = 300, kd_nms_per_rad = 5, stance_guess_s = 0.12,
+    open_loop_until_s = 3, touchdown_front_deg = 22, touchdown_back_deg = 18,
+    stance_torque_front_nm = -10, stance_torque_back_nm = -40, sweep_limit_deg = 35,
   },
 }

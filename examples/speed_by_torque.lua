@@ -11,9 +11,9 @@ return {
   duration_s = 11,
   friction = 0.45,
   native = { motor_model = true, slip_prevention = true },
-  initial = { hip_deg = { front = 20, back = 15 } },
+  initial = { vx_mps = 0.4, hip_deg = { front = 20, back = 15 } },  -- a running start
   params = {
-    stance_mode = "speed", k_x_s = 0.0, desired_speed_mps = 0.4,
+    stance_mode = "speed", k_x_s = 0.1, desired_speed_mps = 0.4,
     offset_front_m = 0.07, offset_back_m = 0.04,
     kp_speed_front_nspm = 400, kp_speed_back_nspm = 1500,
     kp_nm_per_rad = 300, kd_nms_per_rad = 5, sweep_limit_deg = 35, stance_guess_s = 0.12,

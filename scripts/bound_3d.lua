@@ -80,8 +80,7 @@ local function leg_torque(robot, leg, stance, k, p, factor)
     if leg.leg_angle_rad < -p.sweep_limit_deg * units.deg then return 0 end
     return 0.5 * p[k.torque] * factor
   end
-  local target = servo.hip_for_leg_angle(p[k.touchdown] * units.deg, robot.pitch_rad)
-  return servo.pd(target, leg.hip_angle_rad, leg.hip_rate_radps, p.kp_nm_per_rad, p.kd_nms_per_rad)
+  return servo.leg_pd(p[k.touchdown] * units.deg, robot, leg, p.kp_nm_per_rad, p.kd_nms_per_rad)
 end
 
 function C.control(robot, cmd, p)
@@ -99,7 +98,7 @@ function C.control(robot, cmd, p)
     end
     cmd[a.name].torque_nm, cmd[b.name].torque_nm = ta, tb
     cmd.log[k.delta] = d
-    cmd.log[k.target] = p[k.touchdown]  -- for the summary's touchdown_angles
+    cmd.log[k.target] = p[k.touchdown]
   end
   cmd.log.turning = turn.state == "turning"
   cmd.log.turn_strides = turn.done or 0

@@ -7,17 +7,21 @@
 -- with Ts the leg's previous stance time. In stance, by stance_mode:
 --   "constant": tau = stance_torque_<leg>_nm (C2, §2.5.2)
 --   "speed":    tau = kp_speed_<leg> (xdot - xdot_d)       (eq. 2-35, §2.5.4)
+-- Start (open_loop_until_s > 0): until then the flight target is the fixed touchdown
+-- angle touchdown_<leg>_deg and the stance torque stance_torque_<leg>_nm, i.e. the
+-- open-loop bound C1 of §2.5.1, which starts from rest; the robot runs into C2 from it.
 -- Jump (§2.5.5): from the first front lift-off after jump_at_s, one cycle (until the
 -- next front lift-off) runs with the jump_* offsets and torques (C2,n-1).
 --
 -- Parameters: offset_<leg>_m (a), k_x_s, desired_speed_mps, stance_mode,
 -- stance_torque_<leg>_nm, kp_speed_<leg>_nspm (N m per m/s), kp_nm_per_rad,
 -- kd_nms_per_rad, sweep_limit_deg, stance_guess_s, jump_at_s (< 0: no jump),
--- jump_offset_<leg>_m, jump_torque_<leg>_nm.
+-- jump_offset_<leg>_m, jump_torque_<leg>_nm, open_loop_until_s, touchdown_<leg>_deg.
 local servo = require("servo")
 local units = require("units")
 local raibert = require("raibert")
 local stance_timer = require("stance_timer")
+local open_loop = require("open_loop")
 
 local C = {}
 local keys = {}
@@ -31,6 +35,7 @@ local function keys_for(name)
       offset = "offset_" .. name .. "_m", torque = "stance_torque_" .. name .. "_nm",
       kp_speed = "kp_speed_" .. name .. "_nspm", angle = "target_leg_" .. name .. "_deg",
       jump_offset = "jump_offset_" .. name .. "_m", jump_torque = "jump_torque_" .. name .. "_nm",
+      touchdown = "touchdown_" .. name .. "_deg",
     }
     keys[name] = k
   end
@@ -51,24 +56,46 @@ local function update_jump(robot, p)
   return jump.state == "jumping"
 end
 
+local function in_open_loop(robot, p)
+  return p.open_loop_until_s ~= nil and robot.t_s < p.open_loop_until_s
+end
+
 local function stance_torque(robot, leg, k, p, jumping)
   if leg.leg_angle_rad < -p.sweep_limit_deg * units.deg then return 0 end
   if jumping then return p[k.jump_torque] end
+  if in_open_loop(robot, p) then return p[k.torque] end
   if p.stance_mode == "speed" then
     return p[k.kp_speed] * (robot.vx_mps - p.desired_speed_mps)
   end
   return p[k.torque]
 end
 
+-- The target's own rate (it moves with the speed), for the servo's damping term: the
+-- difference since the leg's previous flight tick, bounded so that a step (a new
+-- stance time at lift-off) does not kick the leg.
+local last_target = {}
+local TICK_S = 0.001  -- s, the engine calls control every 1 ms of simulated time
+
+local function target_rate(robot, leg, gamma)
+  local last = last_target[leg.name]
+  last_target[leg.name] = { gamma = gamma, t = robot.t_s }
+  if not last or robot.t_s - last.t > 1.5 * TICK_S then return 0 end
+  return servo.clamp((gamma - last.gamma) / (robot.t_s - last.t), -2, 2)
+end
+
 local function flight_torque(robot, leg, k, p, jumping, cmd)
+  if in_open_loop(robot, p) then
+    cmd.log[k.angle] = p[k.touchdown]
+    return open_loop.torque(robot, leg, p[k.touchdown], p[k.torque], p)
+  end
   local speed = robot.vx_mps
   local a = jumping and p[k.jump_offset] or p[k.offset]
   local offset = raibert.offset_m(p.k_x_s, speed, p.desired_speed_mps, a)
   local x = raibert.toe_ahead_m(speed, timer:expected_s(leg), offset)
   local gamma = raibert.leg_angle_rad(x, leg.rest_length_m)
   cmd.log[k.angle] = gamma * units.rad
-  return servo.pd(servo.hip_for_leg_angle(gamma, robot.pitch_rad), leg.hip_angle_rad,
-                  leg.hip_rate_radps, p.kp_nm_per_rad, p.kd_nms_per_rad)
+  return servo.leg_pd(gamma, robot, leg, p.kp_nm_per_rad, p.kd_nms_per_rad,
+                      target_rate(robot, leg, gamma))
 end
 
 function C.init(robot, p)
@@ -80,6 +107,10 @@ function C.init(robot, p)
     assert(type(p[k.offset]) == "number", "missing parameter " .. k.offset)
     local needed = p.stance_mode == "speed" and k.kp_speed or k.torque
     assert(type(p[needed]) == "number", "missing parameter " .. needed)
+    if (p.open_loop_until_s or 0) > 0 then
+      assert(type(p[k.touchdown]) == "number", "missing parameter " .. k.touchdown)
+      assert(type(p[k.torque]) == "number", "missing parameter " .. k.torque)
+    end
   end
 end
 

@@ -15,8 +15,13 @@
 --                                           this torque instead (induced-slip tests)
 local servo = require("servo")
 local units = require("units")
+local open_loop = require("open_loop")
 
 local C = {}
+
+-- The touchdown target is logged as target_leg_<leg>_deg (a leg angle) or
+-- target_hip_<leg>_deg (a hip angle): the summary compares it with the angle the leg
+-- has when its toe lands.
 
 -- Parameter names per leg, built once (string building every tick is slow).
 local keys = {}
@@ -43,22 +48,19 @@ function C.init(robot, p)
 end
 
 function C.control(robot, cmd, p)
-  local sweep_limit_rad = p.sweep_limit_deg * units.deg
   for _, leg in ipairs(robot.legs) do
     local k = keys_for(leg.name)
     local torque
-    if leg.stance then
-      -- A leg swept far behind the hip gets no more push: it would only "do the splits".
-      torque = leg.leg_angle_rad < -sweep_limit_rad and 0 or p[k.torque]
-      if p.stance_override_nm and p.stance_override_nm ~= 0 then torque = p.stance_override_nm end
+    if leg.stance and p.stance_override_nm and p.stance_override_nm ~= 0 then
+      torque = p.stance_override_nm
+    elseif leg.stance or p.angle_mode == "leg" then
+      torque = open_loop.torque(robot, leg, p[k.touchdown], p[k.torque], p)
     else
-      local target = p[k.touchdown] * units.deg
-      if p.angle_mode == "leg" then target = servo.hip_for_leg_angle(target, robot.pitch_rad) end
-      torque = servo.pd(target, leg.hip_angle_rad, leg.hip_rate_radps, p.kp_nm_per_rad,
-                        p.kd_nms_per_rad)
+      torque = servo.pd(p[k.touchdown] * units.deg, leg.hip_angle_rad, leg.hip_rate_radps,
+                        p.kp_nm_per_rad, p.kd_nms_per_rad)
     end
     cmd[leg.name].torque_nm = torque
-    cmd.log[k.target] = p[k.touchdown]  -- for the summary's touchdown_angles
+    cmd.log[k.target] = p[k.touchdown]
   end
 end
 

@@ -15,11 +15,13 @@
 --
 -- Parameters: desired_speed_mps, kp_speed_<leg>_nspm, pitch_amplitude_deg (A),
 -- speed_fraction (X), kp_pitch_nm_per_rad, kd_pitch_nms_per_rad, offset_<leg>_m,
--- k_x_s, kp_nm_per_rad, kd_nms_per_rad, stance_guess_s.
+-- k_x_s, kp_nm_per_rad, kd_nms_per_rad, stance_guess_s; for the start,
+-- open_loop_until_s, touchdown_<leg>_deg, stance_torque_<leg>_nm, sweep_limit_deg.
 local servo = require("servo")
 local units = require("units")
 local raibert = require("raibert")
 local stance_timer = require("stance_timer")
+local open_loop = require("open_loop")
 
 local C = {}
 
@@ -69,8 +71,7 @@ local function place(robot, leg, p, cmd)
   local x = raibert.toe_ahead_m(speed, m.timer:expected_s(leg), offset)
   local gamma = raibert.leg_angle_rad(x, leg.rest_length_m)
   cmd.log["target_leg_" .. leg.name .. "_deg"] = gamma * units.rad
-  return servo.pd(servo.hip_for_leg_angle(gamma, robot.pitch_rad), leg.hip_angle_rad,
-                  leg.hip_rate_radps, p.kp_nm_per_rad, p.kd_nms_per_rad)
+  return servo.leg_pd(gamma, robot, leg, p.kp_nm_per_rad, p.kd_nms_per_rad)
 end
 
 local function speed_torque(robot, leg, p)
@@ -101,12 +102,27 @@ function C.init(robot, p)
         timer = stance_timer.new(p.stance_guess_s), theta_d = 0 }
 end
 
+-- The start (open_loop_until_s > 0): each pair runs the open-loop bound C1 on its own
+-- states until then (touchdown_<leg>_deg, stance_torque_<leg>_nm), while the machine
+-- follows the legs, so that it is in step when it takes over.
+local function start_torques(robot, p, cmd)
+  local t = {}
+  for _, leg in ipairs(robot.legs) do
+    local td = p["touchdown_" .. leg.name .. "_deg"]
+    cmd.log["target_leg_" .. leg.name .. "_deg"] = td
+    t[leg.name] = open_loop.torque(robot, leg, td, p["stance_torque_" .. leg.name .. "_nm"], p)
+  end
+  return t.front, t.back
+end
+
 function C.control(robot, cmd, p)
   advance(robot)
   local f, b = robot.legs.front, robot.legs.back
   local s = m.state
   local tf, tb
-  if s == "back_to_front_flight" then
+  if p.open_loop_until_s and robot.t_s < p.open_loop_until_s then
+    tf, tb = start_torques(robot, p, cmd)
+  elseif s == "back_to_front_flight" then
     tf, tb = place(robot, f, p, cmd), 0
   elseif s == "front_loading" then
     tf, tb = speed_torque(robot, f, p), place(robot, b, p, cmd)

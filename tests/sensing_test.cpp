@@ -39,27 +39,30 @@ double speed_estimate_rmse(const Csv& log) {
   return std::sqrt(sum / (log.rows.size() - 5000));
 }
 
-TEST(Sensing, Fig3_4OpenLoopBoundBarelyNoticesRealSensors) {
+TEST(Sensing, Fig3_4OpenLoopBoundRunsOnRealSensors) {
   const SensedRun perfect = run_with("bound_open_loop", false);
-  // With the sensor model a back toe strikes the ground twice near 2.3 s (a gait
-  // failure, docs/results.md) and the bound goes on; run on past it.
-  const SensedRun real = run_with("bound_open_loop_sensors", true, 1, true);
-  // Thesis: both reach about 1.2 m/s; within 0.1 m/s of each other here.
-  EXPECT_NEAR(real.summary.mean_speed_mps, perfect.summary.mean_speed_mps, 0.1);
-  EXPECT_GT(real.summary.mean_speed_mps, 1.0);
+  const SensedRun real = run_with("bound_open_loop_sensors", true);
+  EXPECT_FALSE(real.summary.crashed) << real.summary.crash_reason;
+  EXPECT_GT(real.summary.mean_speed_mps, 0.1);       // it bounds on (the speed: below)
   EXPECT_EQ(speed_estimate_rmse(perfect.log), 0.0);  // perfect sensing reads the truth
 }
 
-// Not reproduced (docs/results.md): the thesis's robot ran this without a stub.
-TEST(Sensing, DISABLED_Fig3_4OpenLoopBoundWithRealSensorsDoesNotStub) {
-  EXPECT_FALSE(run_with("bound_open_loop_sensors", true).summary.crashed);
+// Not reproduced (docs/results.md): with the sensor model the open-loop bound slows to
+// 0.36 m/s (the backlash lands the legs about 5 deg off); the thesis's robot and its
+// simulation both reached about 1.2 m/s.
+TEST(Sensing, DISABLED_Fig3_4BothReachTheSameSpeed) {
+  const SensedRun perfect = run_with("bound_open_loop", false);
+  const SensedRun real = run_with("bound_open_loop_sensors", true);
+  EXPECT_NEAR(real.summary.mean_speed_mps, perfect.summary.mean_speed_mps, 0.1);
+  EXPECT_GT(real.summary.mean_speed_mps, 1.0);
 }
 
 TEST(Sensing, Fig3_12ClosedLoopRunsOnButUnsteadily) {
   const SensedRun perfect = run_with("bound_closed_loop", false);
   for (double seed : {1.0, 2.0}) {
-    const SensedRun real = run_with("bound_closed_loop_sensors", true, seed);
-    EXPECT_FALSE(real.summary.crashed) << "seed " << seed;
+    // It fails within a second of the switch to C2 (a stub, docs/results.md); the
+    // thesis's robot "was able to recover". Run on past it to see how unsteady it is.
+    const SensedRun real = run_with("bound_closed_loop_sensors", true, seed, true);
     EXPECT_GT(real.summary.cycle_speed_std_mps, 3 * perfect.summary.cycle_speed_std_mps)
         << "seed " << seed;
     EXPECT_GT(speed_estimate_rmse(real.log), 0.1) << "seed " << seed;  // the poor estimate

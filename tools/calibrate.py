@@ -65,14 +65,20 @@ return m
 """
 
 
-def run(example, p, tag, sets=()):
-    """Runs examples/<example>.lua on the variant; returns (summary dict, log columns)."""
+def run(example, p, tag, sets=(), three_d=False):
+    """Runs examples/<example>.lua on the variant; returns (summary dict, log columns).
+    three_d: the example runs models/scout2.lua, built here from the planar variant."""
     h = hashlib.sha1(json.dumps(p, sort_keys=True).encode()).hexdigest()[:12]
     d = os.path.join(DIR, "runs", h)
     os.makedirs(d, exist_ok=True)
     mp = os.path.join(d, "model.lua")
     if not os.path.exists(mp):
         open(mp, "w").write(model_lua(p))
+    if three_d:
+        text = open(os.path.join(MAIN, "models/scout2.lua")).read()
+        mp3 = os.path.join(d, "model3d.lua")
+        open(mp3, "w").write(text.replace('base("scout2_planar.lua")', f'base("{mp}")'))
+        mp = mp3
     sp = os.path.join(d, f"{tag}.lua")
     open(sp, "w").write(f'local s = base("{MAIN}/examples/{example}.lua")\ns.model = "{mp}"\nreturn s\n')
     out = os.path.join(d, tag)
@@ -90,9 +96,11 @@ def run(example, p, tag, sets=()):
     return s, cols
 
 
-def read_log(path, wanted=("t", "x", "back_stance", "pitch_deg")):
+def read_log(path, wanted=("t", "x", "back_stance", "pitch_deg", "front_toe_contact",
+                           "back_toe_contact")):
     with open(path) as f:
         head = f.readline().strip().split(",")
+        wanted = [c for c in wanted if c in head]  # a 3D log has no back_stance
         idx = [head.index(c) for c in wanted]
         cols = {c: [] for c in wanted}
         for line in f:
@@ -116,6 +124,19 @@ def amplitude_between(cols, t0, t1):
     return 0.5 * (max(y) - min(y)) if y else float("nan")
 
 
+def phase_shares(cols):
+    """Shares of the second half with no toe on the ground, and with both pairs down."""
+    t = cols.get("t", [])
+    if not t or "front_toe_contact" not in cols:
+        return float("nan"), float("nan")
+    half = t[-1] / 2
+    rows = [(f, b) for tt, f, b in zip(t, cols["front_toe_contact"], cols["back_toe_contact"])
+            if tt >= half]
+    n = max(1, len(rows))
+    return (sum(1 for f, b in rows if f < 0.5 and b < 0.5) / n,
+            sum(1 for f, b in rows if f > 0.5 and b > 0.5) / n)
+
+
 def failed_at(s):
     return s.get("crash_time_s") if s.get("crashed") else None
 
@@ -137,18 +158,34 @@ def steady(s, weight=25.0):
 def evaluate(p, held_out=False):
     f = {}  # figure -> measured values
     cost = {}
-    s, _ = run("bound_open_loop", p, "c1")
+    s, cols = run("bound_open_loop", p, "c1")
+    flight, both = phase_shares(cols)
     f["c1"] = dict(v=s.get("mean_speed_mps"), amp=s.get("pitch_amplitude_deg"),
-                   T=s.get("pitch_period_s"), fail=failed_at(s))
+                   T=s.get("pitch_period_s"), fail=failed_at(s), flight=flight, both=both)
+    # The thesis's C1 has four distinct phases (§2.2, Fig. 3-3): flights between the
+    # stances, the pairs never down together.
     cost["c1"] = (steady(s) + band(f["c1"]["v"], 1.1, 1.3, 0.05) + band(f["c1"]["amp"], 5, 8.5, 0.75)
-                  + band(f["c1"]["T"], 0.26, 0.32, 0.015))
+                  + band(f["c1"]["T"], 0.26, 0.32, 0.015) + band(flight, 0.08, 1, 0.02)
+                  + band(both, 0, 0.01, 0.01))
+    # The same bound on four legs (per-leg gains half the pair's), and C1 under the
+    # induced kicks and with the sensor model: robustness, not figures of their own.
+    half = [f"kp_nm_per_rad={p['kp_nm_per_rad'] / 2}", f"kd_nms_per_rad={p['kd_nms_per_rad'] / 2}"]
+    s, _ = run("bound_3d", p, "c1_3d", half, three_d=True)
+    f["c1_3d"] = dict(v=s.get("mean_speed_mps"), amp=s.get("pitch_amplitude_deg"), fail=failed_at(s))
+    cost["c1_3d"] = (steady(s) + band(f["c1_3d"]["v"], 1.1, 1.3, 0.05)
+                     + band(f["c1_3d"]["amp"], 5, 8.5, 0.75))
+    for tag in ("induced_slip", "bound_open_loop_sensors"):
+        s, _ = run(tag, p, tag)
+        f[tag] = dict(v=s.get("mean_speed_mps"), fail=failed_at(s))
+        cost[tag] = steady(s, 10.0)
     kx = f"k_x_s={p['k_x_s']}"
     s, _ = run("bound_closed_loop_ideal", p, "ideal", [kx, "duration_s=20"])
     f["ideal"] = dict(v=s.get("mean_speed_mps"), amp=s.get("pitch_amplitude_deg"), fail=failed_at(s))
     cost["ideal"] = steady(s) + band(f["ideal"]["v"], 1.0, 1.4, 0.05) + band(f["ideal"]["amp"], 5, 11, 1.0)
     s, _ = run("bound_closed_loop_friction", p, "fric", [kx])
     f["fric"] = dict(fail=failed_at(s), reason=s.get("crash_reason"))
-    cost["fric"] = 0.0 if (failed_at(s) is not None and failed_at(s) <= 3) else 9.0
+    # Fig. 2-21: it crashes "after a few running steps": within 3 s of the switch at 3 s.
+    cost["fric"] = 0.0 if (failed_at(s) is not None and failed_at(s) <= 6) else 9.0
     s, _ = run("bound_closed_loop_slip", p, "slip", [kx])
     f["slip"] = dict(v=s.get("mean_speed_mps"), amp=s.get("pitch_amplitude_deg"), fail=failed_at(s))
     dv = (f["ideal"]["v"] or 0) - (f["slip"]["v"] or 0)
@@ -191,8 +228,8 @@ def held_out_figures(p):
         sum(d for t0, d in stances if a <= t0 < b) / max(1, sum(1 for t0, _ in stances if a <= t0 < b))
         for a, b in ((1, 2), (3.5, 5), (6.5, 8))]
     s, cols = run("speed_by_offsets", p, "offsets", [kx])
-    h["offset_speeds"] = [speed_between(cols, a + 1.5, a + 3) for a in (0, 3, 6, 9, 12)] if cols else []
-    h["offset_pitch"] = [amplitude_between(cols, a + 1.5, a + 3) for a in (0, 3, 6, 9, 12)] if cols else []
+    h["offset_speeds"] = [speed_between(cols, a + 1.5, a + 3) for a in (3, 6, 9, 12, 15)] if cols else []
+    h["offset_pitch"] = [amplitude_between(cols, a + 1.5, a + 3) for a in (3, 6, 9, 12, 15)] if cols else []
     h["offsets_fail"] = failed_at(s)
     s, _ = run("jump", p, "jump", [kx])
     cs, pk = s.get("cycle_start_s", []), s.get("cycle_peak_heights_m", [])

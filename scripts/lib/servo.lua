@@ -7,6 +7,16 @@ function servo.pd(target_rad, angle_rad, rate_radps, kp, kd, target_rate_radps)
   return kp * (target_rad - angle_rad) + kd * ((target_rate_radps or 0) - rate_radps)
 end
 
+-- Hip torque that servoes the leg angle from the vertical (gamma = theta + phi) to
+-- gamma_d_rad: kp on the true error gamma_d - gamma, kd on its rate
+-- gamma_d_dot - (theta_dot + phi_dot); gamma_d_rate_radps defaults to 0 (a fixed
+-- target). (A PD on the hip angle toward phi_d = gamma_d - theta that damps the raw hip
+-- rate fights the target's own motion with the pitch and lands the leg short.)
+function servo.leg_pd(gamma_d_rad, robot, leg, kp, kd, gamma_d_rate_radps)
+  return kp * (gamma_d_rad - leg.leg_angle_rad) +
+         kd * ((gamma_d_rate_radps or 0) - robot.pitch_rate_radps - leg.hip_rate_radps)
+end
+
 -- Hip angle that puts the leg at leg_angle_rad from the vertical with the body
 -- pitched by pitch_rad (thesis eq. 2-32, third line: phi = gamma - theta).
 function servo.hip_for_leg_angle(leg_angle_rad, pitch_rad)
