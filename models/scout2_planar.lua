@@ -17,6 +17,8 @@
 -- gait matches Fig. 2-17 from several starts (docs/model.md has the grid).
 -- With the stance thresholds below, no C1 bound exists without a pretension of this
 -- order: what matters is the leg load at which a stance is sensed (docs/model.md).
+-- Chosen with a flight servo that landed the legs 2.5 deg off; with the mended one C1
+-- runs at 0.98 m/s, and a joint search found no better set (docs/results.md).
 --
 -- Assumptions not in the thesis are marked ASSUMED.
 

@@ -90,7 +90,7 @@ TEST(ClosedLoop, Sec2_5_2TheDesiredSpeedActsThroughTheVelocityFeedback) {
   const double k_x =
       std::get<double>(load_scenario("examples/bound_closed_loop.lua").params.at("k_x_s"));
   ASSERT_GT(k_x, 0);
-  // Measured: 0.963 and 0.817 m/s at k_x = 0.1 s; the issue asks 0.15 m/s apart, a
+  // Measured: 0.976 and 0.835 m/s at k_x = 0.1 s; the issue asks 0.15 m/s apart, a
   // DISABLED test below.
   EXPECT_GT(speed(1.2, k_x) - speed(0.9, k_x), 0.1);
   EXPECT_NEAR(speed(1.2, 0.0), speed(0.9, 0.0), 1e-12);  // without k_x it does nothing
