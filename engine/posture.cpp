@@ -4,18 +4,13 @@
 #include <cstdio>
 
 #include "engine/error.h"
+#include "engine/json.h"
 
 namespace scout {
 
 namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return std::isfinite(v) ? buf : "null";
-}
 
 std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
@@ -66,11 +61,12 @@ PostureResult check_posture(const PostureCheck& c, const Model& model, const Sta
 std::string posture_json(const PostureResult& r) {
   if (!r.checked) return "";
   std::string o = "  \"posture\": {\"reached\": " + std::string(r.reached ? "true" : "false") +
-                  ", \"height_m\": " + num(r.height_m) + ", \"pitch_deg\": " + num(r.pitch_deg) +
-                  ", \"roll_deg\": " + num(r.roll_deg) +
+                  ", \"height_m\": " + json_number(r.height_m) +
+                  ", \"pitch_deg\": " + json_number(r.pitch_deg) +
+                  ", \"roll_deg\": " + json_number(r.roll_deg) +
                   ", \"body_contact\": " + (r.body_contact ? "true" : "false") + ", \"hip_deg\": {";
   for (size_t i = 0; i < r.hip_deg.size(); ++i)
-    o += (i ? ", " : "") + quoted(r.hip_deg[i].first) + ": " + num(r.hip_deg[i].second);
+    o += (i ? ", " : "") + quoted(r.hip_deg[i].first) + ": " + json_number(r.hip_deg[i].second);
   o += "}, \"misses\": [";
   for (size_t i = 0; i < r.misses.size(); ++i) o += (i ? ", " : "") + quoted(r.misses[i]);
   return o + "]},\n";

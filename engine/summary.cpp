@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "engine/gait_metrics.h"
+#include "engine/json.h"
 #include "engine/slip_events.h"
 
 namespace scout {
@@ -13,30 +14,6 @@ namespace scout {
 namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
-std::string num(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 }  // namespace
 
@@ -188,7 +165,7 @@ namespace {
 
 std::string num_list(const std::vector<double>& v) {
   std::string out = "[";
-  for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + num(v[i]);
+  for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + json_number(v[i]);
   return out + "]";
 }
 
@@ -196,7 +173,8 @@ std::string detection_json(const LegSummary& l, int m) {
   return "{\"detections\": " + std::to_string(l.detections[m]) +
          ", \"true_detections\": " + std::to_string(l.true_detections[m]) +
          ", \"slips_found\": " + std::to_string(l.found_events[m]) +
-         ", \"precision\": " + num(l.precision[m]) + ", \"recall\": " + num(l.recall[m]) + "}";
+         ", \"precision\": " + json_number(l.precision[m]) +
+         ", \"recall\": " + json_number(l.recall[m]) + "}";
 }
 
 }  // namespace
@@ -207,38 +185,40 @@ std::string summary_json(const Summary& s) {
   o << "  \"scenario\": " << json_string(s.scenario) << ",\n";
   o << "  \"model\": " << json_string(s.model) << ",\n";
   o << "  \"controller\": " << json_string(s.controller) << ",\n";
-  o << "  \"sim_time_s\": " << num(s.sim_time_s) << ",\n";
-  o << "  \"wall_time_s\": " << num(s.wall_time_s) << ",\n";
-  o << "  \"real_time_factor\": " << num(s.real_time_factor) << ",\n";
-  o << "  \"controller_time_fraction\": " << num(s.controller_time_fraction) << ",\n";
-  o << "  \"physics_dt_s\": " << num(s.physics_dt_s) << ",\n";
+  o << "  \"sim_time_s\": " << json_number(s.sim_time_s) << ",\n";
+  o << "  \"wall_time_s\": " << json_number(s.wall_time_s) << ",\n";
+  o << "  \"real_time_factor\": " << json_number(s.real_time_factor) << ",\n";
+  o << "  \"controller_time_fraction\": " << json_number(s.controller_time_fraction) << ",\n";
+  o << "  \"physics_dt_s\": " << json_number(s.physics_dt_s) << ",\n";
   o << "  \"motor_model\": " << (s.motor_model ? "true" : "false") << ",\n";
   o << "  \"slip_prevention\": " << (s.slip_prevention ? "true" : "false") << ",\n";
-  o << "  \"distance_m\": " << num(s.distance_m) << ",\n";
-  o << "  \"mean_speed_mps\": " << num(s.mean_speed_mps) << ",\n";
-  o << "  \"mean_path_speed_mps\": " << num(s.mean_path_speed_mps) << ",\n";
-  o << "  \"pitch_amplitude_deg\": " << num(s.pitch_amplitude_deg) << ",\n";
-  o << "  \"pitch_period_s\": " << num(s.pitch_period_s) << ",\n";
-  o << "  \"pitch_mean_deg\": " << num(s.pitch_mean_deg) << ",\n";
+  o << "  \"distance_m\": " << json_number(s.distance_m) << ",\n";
+  o << "  \"mean_speed_mps\": " << json_number(s.mean_speed_mps) << ",\n";
+  o << "  \"mean_path_speed_mps\": " << json_number(s.mean_path_speed_mps) << ",\n";
+  o << "  \"pitch_amplitude_deg\": " << json_number(s.pitch_amplitude_deg) << ",\n";
+  o << "  \"pitch_period_s\": " << json_number(s.pitch_period_s) << ",\n";
+  o << "  \"pitch_mean_deg\": " << json_number(s.pitch_mean_deg) << ",\n";
   o << "  \"pitch_cycles\": " << s.pitch_cycles << ",\n";
-  o << "  \"mean_height_m\": " << num(s.mean_height_m) << ",\n";
+  o << "  \"mean_height_m\": " << json_number(s.mean_height_m) << ",\n";
   o << "  \"cycle_start_s\": " << num_list(s.cycle_start_s) << ",\n";
   o << "  \"cycle_peak_heights_m\": " << num_list(s.cycle_peak_heights_m) << ",\n";
-  o << "  \"cycle_speed_mean_mps\": " << num(s.cycle_speed_mean_mps) << ",\n";
-  o << "  \"cycle_speed_std_mps\": " << num(s.cycle_speed_std_mps) << ",\n";
+  o << "  \"cycle_speed_mean_mps\": " << json_number(s.cycle_speed_mean_mps) << ",\n";
+  o << "  \"cycle_speed_std_mps\": " << json_number(s.cycle_speed_std_mps) << ",\n";
   if (s.has_desired_speed) {
-    o << "  \"speed_error_mps\": " << num(s.speed_error_mps) << ",\n";
-    o << "  \"speed_abs_error_mps\": " << num(s.speed_abs_error_mps) << ",\n";
+    o << "  \"speed_error_mps\": " << json_number(s.speed_error_mps) << ",\n";
+    o << "  \"speed_abs_error_mps\": " << json_number(s.speed_abs_error_mps) << ",\n";
   }
   o << "  \"crashed\": " << (s.crashed ? "true" : "false") << ",\n";
-  o << "  \"crash_time_s\": " << (s.crash_time_s >= 0 ? num(s.crash_time_s) : "null") << ",\n";
+  o << "  \"crash_time_s\": " << (s.crash_time_s >= 0 ? json_number(s.crash_time_s) : "null")
+    << ",\n";
   o << "  \"crash_reason\": " << (s.crashed ? json_string(s.crash_reason) : "null") << ",\n";
   o << "  \"failure_detection\": " << (s.failure_detection ? "true" : "false") << ",\n";
-  o << "  \"max_abs_pitch_deg\": " << num(s.max_abs_pitch_deg) << ",\n";
-  o << "  \"pitch_limit_deg\": " << num(s.pitch_limit_deg) << ",\n";
+  o << "  \"max_abs_pitch_deg\": " << json_number(s.max_abs_pitch_deg) << ",\n";
+  o << "  \"pitch_limit_deg\": " << json_number(s.pitch_limit_deg) << ",\n";
   o << "  \"diverged\": " << (s.diverged ? "true" : "false") << ",\n";
   o << "  \"error\": " << (s.error.empty() ? "null" : json_string(s.error)) << ",\n";
-  o << "  \"stopped_at_s\": " << (s.stopped_at_s >= 0 ? num(s.stopped_at_s) : "null") << ",\n";
+  o << "  \"stopped_at_s\": " << (s.stopped_at_s >= 0 ? json_number(s.stopped_at_s) : "null")
+    << ",\n";
   o << "  \"interrupted\": " << (s.interrupted ? "true" : "false") << ",\n";
   o << turn_json(s.turn) << posture_json(s.posture) << touchdown_json(s.touchdown_angles);
   o << "  \"touchdowns\": {";
@@ -248,16 +228,16 @@ std::string summary_json(const Summary& s) {
   for (size_t i = 0; i < s.legs.size(); ++i) {
     const LegSummary& l = s.legs[i];
     o << "    " << json_string(l.name) << ": {\"touchdowns\": " << l.touchdowns
-      << ", \"mean_stance_s\": " << num(l.mean_stance_s)
-      << ", \"max_hip_rate_dps\": " << num(l.max_hip_rate_dps)
-      << ", \"slip_clipped_fraction\": " << num(l.slip_clipped_fraction)
-      << ", \"motor_clipped_fraction\": " << num(l.motor_clipped_fraction)
-      << ", \"motor_clipped_stance_fraction\": " << num(l.motor_clipped_stance_fraction)
+      << ", \"mean_stance_s\": " << json_number(l.mean_stance_s)
+      << ", \"max_hip_rate_dps\": " << json_number(l.max_hip_rate_dps)
+      << ", \"slip_clipped_fraction\": " << json_number(l.slip_clipped_fraction)
+      << ", \"motor_clipped_fraction\": " << json_number(l.motor_clipped_fraction)
+      << ", \"motor_clipped_stance_fraction\": " << json_number(l.motor_clipped_stance_fraction)
       << ", \"slip_events\": " << l.slip_events
-      << ", \"slip_distance_m\": " << num(l.slip_distance_m)
-      << ", \"recovery_fraction\": " << num(l.recovery_fraction)
-      << ", \"longest_swing_contact_s\": " << num(l.longest_swing_contact_s)
-      << ", \"min_touchdown_deg\": " << num(l.min_touchdown_deg)
+      << ", \"slip_distance_m\": " << json_number(l.slip_distance_m)
+      << ", \"recovery_fraction\": " << json_number(l.recovery_fraction)
+      << ", \"longest_swing_contact_s\": " << json_number(l.longest_swing_contact_s)
+      << ", \"min_touchdown_deg\": " << json_number(l.min_touchdown_deg)
       << ", \"detection\": {\"hip_rate\": " << detection_json(l, 0)
       << ", \"acceleration\": " << detection_json(l, 1) << "}"
       << ", \"stance_durations_s\": " << num_list(l.stance_durations_s) << "}"

@@ -4,17 +4,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "engine/json.h"
+
 namespace scout {
 
 namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return std::isfinite(v) ? buf : "null";
-}
 
 }  // namespace
 
@@ -94,11 +90,11 @@ std::string touchdown_json(const std::vector<TouchdownAngles>& legs) {
     if (!a.measured) continue;
     o += std::string(first ? "\n" : ",\n") + "    \"" + a.leg + "\": {\"angle\": \"" +
          (a.hip ? "hip" : "leg") + "\", \"count\": " + std::to_string(a.count) +
-         ", \"target_mean_deg\": " + num(a.target_mean_deg) +
-         ", \"achieved_mean_deg\": " + num(a.achieved_mean_deg) +
-         ", \"mean_miss_deg\": " + num(a.mean_miss_deg) +
-         ", \"worst_miss_deg\": " + num(a.worst_miss_deg) +
-         ", \"min_leg_angle_deg\": " + num(a.min_leg_angle_deg) + "}";
+         ", \"target_mean_deg\": " + json_number(a.target_mean_deg) +
+         ", \"achieved_mean_deg\": " + json_number(a.achieved_mean_deg) +
+         ", \"mean_miss_deg\": " + json_number(a.mean_miss_deg) +
+         ", \"worst_miss_deg\": " + json_number(a.worst_miss_deg) +
+         ", \"min_leg_angle_deg\": " + json_number(a.min_leg_angle_deg) + "}";
     first = false;
   }
   return o + (first ? "},\n" : "\n  },\n");

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "engine/gait_metrics.h"
+#include "engine/json.h"
 
 namespace scout {
 
@@ -21,12 +22,6 @@ double amplitude_between(const std::vector<double>& t, const std::vector<double>
   if (b - a < 3) return 0;
   const std::vector<double> tw(t.begin() + a, t.begin() + b), yw(y.begin() + a, y.begin() + b);
   return oscillation(tw, yw, t0).amplitude;
-}
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return std::isfinite(v) ? buf : "null";
 }
 
 }  // namespace
@@ -88,19 +83,19 @@ void TurnRecorder::finish(TurnSummary& out) const {
 
 std::string turn_json(const TurnSummary& s) {
   if (!s.measured) return "";
-  std::string o = "  \"heading\": {\"heading_change_deg\": " + num(s.heading_change_deg) +
-                  ", \"lateral_drift_m\": " + num(s.lateral_drift_m) +
-                  ", \"max_abs_roll_deg\": " + num(s.max_abs_roll_deg) +
-                  ", \"roll_amplitude_deg\": " + num(s.roll_amplitude_deg) + ", \"turn\": ";
+  std::string o = "  \"heading\": {\"heading_change_deg\": " + json_number(s.heading_change_deg) +
+                  ", \"lateral_drift_m\": " + json_number(s.lateral_drift_m) +
+                  ", \"max_abs_roll_deg\": " + json_number(s.max_abs_roll_deg) +
+                  ", \"roll_amplitude_deg\": " + json_number(s.roll_amplitude_deg) + ", \"turn\": ";
   if (!s.turned) return o + "null},\n";
-  return o + "{\"start_s\": " + num(s.start_s) + ", \"end_s\": " + num(s.end_s) +
-         ", \"strides\": " + num(s.strides) +
-         ", \"heading_change_deg\": " + num(s.turn_heading_deg) +
-         ", \"to_90_s\": " + (s.to_90_s < 0 ? "null" : num(s.to_90_s)) +
-         ", \"strides_to_90\": " + (s.strides_to_90 < 0 ? "null" : num(s.strides_to_90)) +
-         ", \"roll_amplitude_before_deg\": " + num(s.roll_before_deg) +
-         ", \"roll_amplitude_first_half_deg\": " + num(s.roll_first_half_deg) +
-         ", \"roll_amplitude_second_half_deg\": " + num(s.roll_second_half_deg) + "}},\n";
+  return o + "{\"start_s\": " + json_number(s.start_s) + ", \"end_s\": " + json_number(s.end_s) +
+         ", \"strides\": " + json_number(s.strides) +
+         ", \"heading_change_deg\": " + json_number(s.turn_heading_deg) +
+         ", \"to_90_s\": " + (s.to_90_s < 0 ? "null" : json_number(s.to_90_s)) +
+         ", \"strides_to_90\": " + (s.strides_to_90 < 0 ? "null" : json_number(s.strides_to_90)) +
+         ", \"roll_amplitude_before_deg\": " + json_number(s.roll_before_deg) +
+         ", \"roll_amplitude_first_half_deg\": " + json_number(s.roll_first_half_deg) +
+         ", \"roll_amplitude_second_half_deg\": " + json_number(s.roll_second_half_deg) + "}},\n";
 }
 
 std::string turn_sentence(const TurnSummary& s) {
