@@ -243,7 +243,8 @@ int cmd_run(const Options& o) {
     return 1;
   }
   if (!o.quiet) std::cout << summary_paragraph(s, ro.out_dir) << "\n";
-  for (const std::string& n : s.notes) std::cerr << "scoutsim: note: " << n << "\n";
+  if (!o.quiet)
+    for (const std::string& n : s.notes) std::cerr << "scoutsim: note: " << n << "\n";
   if (frames) {
     if (!o.quiet)
       std::cout << frames->frames_written() << " frames (" << fo.width << "x" << fo.height << ", "
