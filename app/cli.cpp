@@ -137,7 +137,8 @@ Loaded load(const Options& o) {
   l.scenario = load_scenario(o.scenario);
   apply_sets(l.scenario, o.sets);
   l.model = load_model(l.scenario.model_path, l.scenario.model_path);
-  l.controller = make_lua_controller(l.scenario.controller_path, l.scenario.params);
+  l.controller = make_lua_controller(l.scenario.controller_path, l.scenario.params,
+                                     static_cast<long long>(l.scenario.seed));
   return l;
 }
 

@@ -134,7 +134,8 @@ void push_proxy(lua_State* L, int data, lua_CFunction newindex) {
 
 class LuaController : public Controller {
  public:
-  LuaController(const std::string& path, const std::map<std::string, ParamValue>& params);
+  LuaController(const std::string& path, const std::map<std::string, ParamValue>& params,
+                long long random_seed);
   void start(const Model& model, const State& state) override;
   void tick(const State& state, Command& cmd) override;
   void set_param(const std::string& name, const ParamValue& value) override;
@@ -174,10 +175,11 @@ class LuaController : public Controller {
 };
 
 LuaController::LuaController(const std::string& path,
-                             const std::map<std::string, ParamValue>& params)
+                             const std::map<std::string, ParamValue>& params, long long random_seed)
     : L_(nullptr), path_(path), params_(params) {
   L_ = lua_.L();
   lua_.open_safe_libs();
+  lua_.seed_random(random_seed);
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   lua_.set_require_path({(dir / "lib").string(), data_dir() + "/scripts/lib"});
   lua_.run_file<ScriptError>(path, path, 1);
@@ -514,8 +516,9 @@ void LuaController::set_param(const std::string& name, const ParamValue& value) 
 }  // namespace
 
 std::unique_ptr<Controller> make_lua_controller(const std::string& path,
-                                                const std::map<std::string, ParamValue>& params) {
-  return std::make_unique<LuaController>(path, params);
+                                                const std::map<std::string, ParamValue>& params,
+                                                long long random_seed) {
+  return std::make_unique<LuaController>(path, params, random_seed);
 }
 
 }  // namespace scout

@@ -15,8 +15,10 @@
 
 namespace scout {
 
-// Loads the script now (syntax errors throw ScriptError naming file:line).
+// Loads the script now (syntax errors throw ScriptError naming file:line). The
+// script's math.random is seeded with random_seed before it is loaded.
 std::unique_ptr<Controller> make_lua_controller(const std::string& path,
-                                                const std::map<std::string, ParamValue>& params);
+                                                const std::map<std::string, ParamValue>& params,
+                                                long long random_seed = 1);
 
 }  // namespace scout

@@ -91,6 +91,15 @@ void State::open_safe_libs() {
   luaL_requiref(L_, LUA_TABLIBNAME, luaopen_table, 1);
   luaL_requiref(L_, LUA_UTF8LIBNAME, luaopen_utf8, 1);
   lua_pop(L_, 4);
+  seed_random(0);  // Lua seeds math.random from the clock and an address: runs would differ
+}
+
+void State::seed_random(long long seed) {
+  lua_getglobal(L_, LUA_MATHLIBNAME);
+  lua_getfield(L_, -1, "randomseed");
+  lua_pushinteger(L_, static_cast<lua_Integer>(seed));
+  lua_call(L_, 1, 0);
+  lua_pop(L_, 1);
 }
 
 namespace {

@@ -20,8 +20,11 @@ class State {
 
   lua_State* L() const { return L_; }
 
-  // Opens base (minus file and load functions), math, string, table and utf8.
+  // Opens base (minus file and load functions), math, string, table and utf8, with
+  // math.random seeded by 0.
   void open_safe_libs();
+  // Seeds math.random (math.randomseed(seed)): the same seed, the same numbers.
+  void seed_random(long long seed);
   // Defines base("other.lua"): runs another data file (relative to the calling file's
   // folder) and returns its table, so a model or scenario can start from another.
   void enable_base();

@@ -169,6 +169,10 @@ Scenario load_scenario(const std::string& path) {
   s.sim.physics_dt_s = root.number_or("physics_dt_s", s.sim.physics_dt_s);
   if (!(s.sim.physics_dt_s > 0)) root.fail("physics_dt_s", "must be positive");
   s.log_rate_hz = root.number_or("log_rate_hz", s.log_rate_hz);
+  if (root.has("seed")) {
+    std::string error;
+    if (!set_scenario_value(s, "seed", root.number("seed"), error)) root.fail("seed", error);
+  }
   if (!(s.log_rate_hz > 0)) root.fail("log_rate_hz", "must be positive");
   s.sim.ground_friction = root.number_or("friction", -1.0);
   if (root.has("friction") && s.sim.ground_friction < 0) root.fail("friction", "must be >= 0");

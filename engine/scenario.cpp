@@ -124,6 +124,13 @@ bool set_scenario_value(Scenario& s, const std::string& name, const ParamValue& 
         name == "initial.pitch_deg" ? d * M_PI / 180.0 : d;
     return true;
   }
+  if (name == "seed") {
+    if (!need(as_number(v, d) && d >= 0 && d <= 9e15 && d == std::floor(d), name,
+              "a whole number from 0 to 9e15", error))
+      return false;
+    s.seed = d;
+    return true;
+  }
   if (name == "log_rate_hz") {
     if (!need(as_number(v, d) && d > 0, name, "a number > 0", error)) return false;
     s.log_rate_hz = d;
@@ -148,6 +155,7 @@ std::vector<std::string> settable_names(const Scenario& s) {
   std::vector<std::string> names = {"duration_s",
                                     "physics_dt_s",
                                     "log_rate_hz",
+                                    "seed",
                                     "friction",
                                     "native.motor_model",
                                     "native.slip_prevention",

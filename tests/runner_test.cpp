@@ -29,6 +29,23 @@ TEST(Runner, SameScenarioGivesByteIdenticalLogs) {
   EXPECT_TRUE(log_a == read_file(b + "/log.csv")) << "logs differ";
 }
 
+TEST(Runner, MathRandomIsSeededPerRunAcrossProcesses) {
+  // Two `scoutsim run` processes of a controller that calls math.random: byte-identical
+  // logs; another `seed` gives other numbers.
+  const std::string sc = kData + "/scenarios/random_push.lua";
+  const std::string a = temp_dir("random_a"), b = temp_dir("random_b"), c = temp_dir("random_c");
+  ASSERT_EQ(test::scoutsim("run " + sc + " --quiet --out " + a).code, 0);
+  ASSERT_EQ(test::scoutsim("run " + sc + " --quiet --out " + b).code, 0);
+  ASSERT_EQ(test::scoutsim("run " + sc + " --quiet --out " + c + " --set seed=2").code, 0);
+  const std::string log_a = read_file(a + "/log.csv");
+  ASSERT_GT(log_a.size(), 100000u);
+  EXPECT_TRUE(log_a == read_file(b + "/log.csv")) << "two processes differ";
+  const Csv ca = read_csv(a + "/log.csv"), cc = read_csv(c + "/log.csv");
+  const size_t r = ca.column("ctl_random");
+  EXPECT_NE(ca.rows[0][r], cc.rows[0][r]);
+  EXPECT_NE(ca.rows[0][r], ca.rows[1][r]);  // a sequence, not one number
+}
+
 TEST(Runner, LogHasHeaderAndOneRowPerTick) {
   Scenario sc = load_scenario("examples/bound_open_loop.lua");
   sc.duration_s = 0.5;

@@ -102,6 +102,28 @@ TEST(ScenarioValue, SetsNativeSwitches) {
   EXPECT_DOUBLE_EQ(s.sim.native.slip_safety, 0.8);
 }
 
+TEST(ScenarioValue, SeedAndFailureSettings) {
+  Scenario s = load_scenario(kExample);
+  std::string error;
+  EXPECT_DOUBLE_EQ(s.seed, 1);  // the fixed default
+  EXPECT_TRUE(set_scenario_value(s, "seed", 7.0, error)) << error;
+  EXPECT_DOUBLE_EQ(s.seed, 7);
+  for (const double bad : {1.5, -1.0, 1e17}) {
+    EXPECT_FALSE(set_scenario_value(s, "seed", bad, error)) << bad;
+    EXPECT_NE(error.find("'seed' needs a whole number"), std::string::npos) << error;
+  }
+  EXPECT_TRUE(set_scenario_value(s, "failure.stop_after_s", -1.0, error)) << error;
+  EXPECT_DOUBLE_EQ(s.failure.stop_after_s, -1);
+  EXPECT_TRUE(set_scenario_value(s, "failure.detect", false, error)) << error;
+  EXPECT_FALSE(s.failure.detect);
+  EXPECT_FALSE(set_scenario_value(s, "failure.behind_deg", 120.0, error));
+  EXPECT_NE(error.find("'failure.behind_deg' needs a number of degrees from 0 to 90"),
+            std::string::npos)
+      << error;
+  EXPECT_FALSE(set_scenario_value(s, "failure.stub_ms", 5.0, error));
+  EXPECT_NE(error.find("unknown setting 'failure.stub_ms'"), std::string::npos) << error;
+}
+
 TEST(ScenarioValue, RejectsBadNativeValues) {
   Scenario s = load_scenario(kExample);
   std::string error;

@@ -74,7 +74,8 @@ inline Csv read_csv(const std::string& path) {
 
 inline Summary run(const Scenario& sc, const std::string& out_dir) {
   const Model model = load_model(sc.model_path, sc.model_path);
-  auto controller = make_lua_controller(sc.controller_path, sc.params);
+  auto controller =
+      make_lua_controller(sc.controller_path, sc.params, static_cast<long long>(sc.seed));
   RunOptions opt;
   opt.out_dir = out_dir;
   return run_scenario(sc, model, *controller, opt);
