@@ -436,7 +436,8 @@ int cli_main(const std::vector<std::string>& args) {
     if (o.command == "stance") return cmd_stance(o);
     return cmd_check(o);
   } catch (const UsageError& e) {
-    std::cerr << "scoutsim: " << e.what() << "\n" << kUsage;
+    std::cerr << "scoutsim: " << e.what() << "\n"
+              << "Run 'scoutsim --help' or 'scoutsim COMMAND --help' for usage.\n";
     return 2;
   } catch (const ScriptError& e) {
     std::cerr << "scoutsim: error: " << e.what() << "\n";

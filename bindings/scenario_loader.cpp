@@ -43,11 +43,20 @@ ParamValue read_value(lua::Table& t, const std::string& key) {
   return v;
 }
 
+// A setter's message for a field error, which names the field already:
+// "'native.slip_safety' needs a number in range" becomes "needs a number in range".
+std::string field_message(const std::string& error) {
+  if (error.find("unknown") == 0) return "is not a known field (misspelt?)";
+  const size_t at = error.find("' needs ");
+  return !error.empty() && error[0] == '\'' && at != std::string::npos ? error.substr(at + 2)
+                                                                       : error;
+}
+
 void read_native(lua::Table t, NativeConfig& n) {
   for (const std::string& key : t.keys()) {
     std::string error;
     if (!set_native_value(n, "native." + key, read_value(t, key), error))
-      t.fail(key, error.find("unknown") == 0 ? "is not a known field (misspelt?)" : error);
+      t.fail(key, field_message(error));
   }
 }
 
@@ -55,7 +64,7 @@ void read_failure(lua::Table t, FailureConfig& f) {
   for (const std::string& key : t.keys()) {
     std::string error;
     if (!set_failure_value(f, "failure." + key, read_value(t, key), error))
-      t.fail(key, error.find("unknown") == 0 ? "is not a known field (misspelt?)" : error);
+      t.fail(key, field_message(error));
   }
 }
 
@@ -164,15 +173,12 @@ Scenario load_scenario(const std::string& path) {
   const std::string base = dir.empty() ? "." : dir;
   s.model_path = resolve_path(root.text("model"), base, "model file");
   s.controller_path = resolve_path(root.text("controller"), base, "controller script");
-  s.duration_s = root.number_or("duration_s", s.duration_s);
-  if (!(s.duration_s > 0)) root.fail("duration_s", "must be positive");
-  s.sim.physics_dt_s = root.number_or("physics_dt_s", s.sim.physics_dt_s);
-  if (!(s.sim.physics_dt_s > 0)) root.fail("physics_dt_s", "must be positive");
-  s.log_rate_hz = root.number_or("log_rate_hz", s.log_rate_hz);
-  if (root.has("seed")) {
+  for (const char* name : {"duration_s", "physics_dt_s", "seed"}) {
     std::string error;
-    if (!set_scenario_value(s, "seed", root.number("seed"), error)) root.fail("seed", error);
+    if (root.has(name) && !set_scenario_value(s, name, root.number(name), error))
+      root.fail(name, field_message(error));
   }
+  s.log_rate_hz = root.number_or("log_rate_hz", s.log_rate_hz);
   if (!(s.log_rate_hz > 0)) root.fail("log_rate_hz", "must be positive");
   s.sim.ground_friction = root.number_or("friction", -1.0);
   if (root.has("friction") && s.sim.ground_friction < 0) root.fail("friction", "must be >= 0");

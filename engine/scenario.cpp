@@ -103,12 +103,18 @@ bool set_scenario_value(Scenario& s, const std::string& name, const ParamValue& 
     return true;
   }
   if (name == "duration_s") {
-    if (!need(as_number(v, d) && d > 0, name, "a number > 0", error)) return false;
+    if (!need(as_number(v, d) && d > 0 && d <= kMaxDuration_s, name,
+              "a number of seconds above 0, at most 1e6 (11.6 simulated days)", error))
+      return false;
     s.duration_s = d;
     return true;
   }
   if (name == "physics_dt_s") {
-    if (!need(as_number(v, d) && d > 0, name, "a number > 0", error)) return false;
+    // Below 1e-5 s a run is a hang in all but name; above the control period the
+    // controller would skip steps.
+    if (!need(as_number(v, d) && d >= kMinPhysicsDt_s && d <= s.sim.control_dt_s, name,
+              "a number of seconds from 1e-05 to the control period (0.001)", error))
+      return false;
     s.sim.physics_dt_s = d;
     return true;
   }

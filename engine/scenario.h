@@ -34,6 +34,9 @@ struct Scenario {
   FailureConfig failure;                          // when the gait has failed (gait_failure.h)
 };
 
+constexpr double kMaxDuration_s = 1e6;    // s, a longer run is surely a typo
+constexpr double kMinPhysicsDt_s = 1e-5;  // s, a smaller step would take days per second
+
 // Applies one "name=value" change (from --set or an event) to the scenario's
 // settings. Returns false when the name is unknown.
 bool set_scenario_value(Scenario& scenario, const std::string& name, const ParamValue& value,

@@ -25,6 +25,24 @@ TEST(Cli, HelpForEveryCommand) {
   }
 }
 
+TEST(Cli, AUsageErrorIsOneLineAndAPointerToHelp) {
+  const CliResult r = scoutsim("run examples/bound_open_loop.lua --no-such-flag");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(has(r, "scoutsim: unknown option '--no-such-flag'\n")) << r.out;
+  EXPECT_TRUE(has(r, "Run 'scoutsim --help'")) << r.out;
+  EXPECT_FALSE(has(r, "commands:")) << r.out;  // not the whole help
+}
+
+TEST(Cli, ValuesThatMeanAHangAreRefusedWithTheirLimits) {
+  const CliResult dt = scoutsim("run examples/bound_open_loop.lua --set physics_dt_s=1e-9");
+  EXPECT_EQ(dt.code, 2);
+  EXPECT_TRUE(has(dt, "'physics_dt_s' needs a number of seconds from 1e-05 to the control period"))
+      << dt.out;
+  const CliResult d = scoutsim("run examples/bound_open_loop.lua --set duration_s=1e308");
+  EXPECT_EQ(d.code, 2);
+  EXPECT_TRUE(has(d, "'duration_s' needs a number of seconds above 0, at most 1e6")) << d.out;
+}
+
 TEST(Cli, RunWritesLogSummaryAndAParagraph) {
   const std::string dir = test::temp_dir("cli_run");
   const CliResult r = scoutsim("run examples/bound_open_loop.lua --duration 1 --out " + dir);
