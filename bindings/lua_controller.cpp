@@ -11,6 +11,7 @@
 #include "bindings/scenario_loader.h"
 #include "engine/error.h"
 #include "engine/leg_pair.h"
+#include "engine/names.h"
 
 namespace scout {
 
@@ -172,6 +173,7 @@ class LuaController : public Controller {
   std::vector<std::string> leg_names_;
   std::vector<LegPair> pairs_;
   std::vector<PairTrack> pair_tracks_;
+  bool channels_checked_ = false;  // the first tick's channel names were checked
 };
 
 LuaController::LuaController(const std::string& path,
@@ -477,6 +479,14 @@ void LuaController::read_commands(Command& cmd) {
       cmd.channels.emplace_back(lua_tostring(L_, -2), v);
     }
     lua_pop(L_, 1);
+  }
+  // The first tick's channels become log.csv's columns (later ones are not logged).
+  if (!channels_checked_) {
+    channels_checked_ = true;
+    for (const auto& [name, value] : cmd.channels)
+      if (!is_column_name(name))
+        throw ScriptError(path_ + ": cmd.log['" + name +
+                          "']: a channel name becomes a log column: " + kColumnNameRule);
   }
 }
 

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "engine/error.h"
+#include "engine/names.h"
 
 namespace scout {
 
@@ -110,12 +111,19 @@ void validate(const Model& model) {
   c.non_negative("sensors.gyro_noise_radps", s.gyro_noise_radps);
   c.positive("sensors.velocity_filter_hz", s.velocity_filter_hz);
   c.positive("sensors.torque_efficiency", s.torque_efficiency);
+  for (const LegPair& pair : model.pairs)
+    if (!is_column_name(pair.name))
+      throw ModelError(model.source + ": field 'pairs." + pair.name +
+                       "': a pair name becomes log columns: " + kColumnNameRule);
   if (model.legs.empty()) {
     throw ModelError(model.source + ": field 'legs' must list at least one leg");
   }
   for (size_t i = 0; i < model.legs.size(); ++i) {
     const std::string p = "legs[" + std::to_string(i + 1) + "]";
     check_leg(c, model.legs[i], p);
+    if (!is_column_name(model.legs[i].name))
+      throw ModelError(model.source + ": field '" + p + ".name' = '" + model.legs[i].name +
+                       "': a leg name becomes log columns: " + kColumnNameRule);
     for (size_t j = 0; j < i; ++j)
       if (model.legs[j].name == model.legs[i].name)
         throw ModelError(model.source + ": field '" + p + ".name' repeats leg name '" +

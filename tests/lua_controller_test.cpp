@@ -66,6 +66,13 @@ TEST_F(LuaControllerTest, ParameterChangesReachTheScript) {
   EXPECT_DOUBLE_EQ(cmd.torque_nm[0], 6.0);
 }
 
+TEST_F(LuaControllerTest, AChannelNameMustMakeAGoodLogColumn) {
+  const std::string error =
+      test::script_error(model, config, kData + "/scripts/bad_channel.lua", params);
+  EXPECT_NE(error.find("bad_channel.lua: cmd.log['speed, m/s']"), std::string::npos) << error;
+  EXPECT_NE(error.find("letters, digits and '_' only"), std::string::npos) << error;
+}
+
 TEST_F(LuaControllerTest, SandboxHasNoFilesProcessesOrLoaders) {
   EXPECT_NE(error_of("io").find("global 'io'"), std::string::npos) << error_of("io");
   EXPECT_NE(error_of("os").find("global 'os'"), std::string::npos);

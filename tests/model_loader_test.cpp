@@ -92,6 +92,12 @@ TEST(ModelLoader, MisspeltFieldIsNotAKnownField) {
   EXPECT_NE(error.find("not a known field"), std::string::npos) << error;
 }
 
+TEST(ModelLoader, ALegNameMustMakeAGoodLogColumn) {
+  const std::string error = load_error("comma_leg_name.lua");
+  EXPECT_NE(error.find("field 'legs[1].name' = 'front,left'"), std::string::npos) << error;
+  EXPECT_NE(error.find("letters, digits and '_' only"), std::string::npos) << error;
+}
+
 TEST(ModelLoader, FileMustReturnATable) {
   const std::string error = load_error("returns_number.lua");
   EXPECT_NE(error.find("tests/data/models/returns_number.lua"), std::string::npos) << error;
