@@ -21,6 +21,7 @@ set(SCOUTSIM_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 # ---- engine: C++ core, knows nothing of Lua ---------------------------------------
 add_library(scoutsim_engine STATIC
+  engine/error.cpp
   engine/model.cpp
   engine/param.cpp
   engine/scenario.cpp

@@ -24,6 +24,17 @@ class ScriptError : public Error {
   using Error::Error;
 };
 
+// An output file could not be written (a full disk, a file size limit, ...). The
+// message names the file and the system's reason.
+class OutputError : public Error {
+ public:
+  using Error::Error;
+};
+
+// Writes `text` to `path` (replacing it), checking the write, the flush and the close.
+// Throws OutputError naming the file and the reason.
+void write_text_file(const std::string& path, const std::string& text);
+
 // The simulation itself went wrong (NaN, exploding energy).
 class DivergenceError : public Error {
  public:

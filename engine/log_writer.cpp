@@ -1,8 +1,10 @@
 #include "engine/log_writer.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 
 #include "engine/error.h"
 
@@ -46,22 +48,40 @@ std::vector<std::string> LogWriter::state_columns(const Model& model) {
   return cols;
 }
 
-LogWriter::LogWriter(const std::string& path, const Model& model) : model_(model) {
+LogWriter::LogWriter(const std::string& path, const Model& model) : path_(path), model_(model) {
   file_ = std::fopen(path.c_str(), "w");
-  if (!file_) throw Error("cannot write " + path);
+  if (!file_) throw OutputError("cannot write " + path + ": " + std::strerror(errno));
 }
 
 LogWriter::~LogWriter() {
   if (file_) std::fclose(file_);
 }
 
+void LogWriter::fail() {
+  const std::string reason = std::strerror(errno ? errno : EIO);
+  std::fclose(file_);
+  file_ = nullptr;
+  throw OutputError("cannot write " + path_ + ": " + reason);
+}
+
+void LogWriter::put_text(const std::string& text) {
+  if (!file_) throw OutputError("cannot write " + path_ + ": an earlier write failed");
+  errno = 0;
+  if (std::fwrite(text.data(), 1, text.size(), file_) != text.size()) fail();
+}
+
 void LogWriter::flush() {
-  if (file_) std::fflush(file_);
+  if (file_ && std::fflush(file_) != 0) fail();
 }
 
 void LogWriter::finish() {
   if (!header_done_) header(Command{});
   flush();
+  if (std::fclose(file_) != 0) {
+    file_ = nullptr;
+    throw OutputError("cannot write " + path_ + ": " + std::strerror(errno));
+  }
+  file_ = nullptr;
 }
 
 void LogWriter::header(const Command& cmd) {
@@ -72,7 +92,7 @@ void LogWriter::header(const Command& cmd) {
   for (const std::string& c : state_columns(model_)) line += c + ",";
   for (const std::string& c : channels_) line += "ctl_" + c + ",";
   line.back() = '\n';
-  std::fputs(line.c_str(), file_);
+  put_text(line);
   header_done_ = true;
 }
 
@@ -179,7 +199,7 @@ void LogWriter::write(const State& s, const Command& cmd) {
         std::find(dropped_.begin(), dropped_.end(), ch.first) == dropped_.end())
       dropped_.push_back(ch.first);
   row_.back() = '\n';
-  std::fwrite(row_.data(), 1, row_.size(), file_);
+  put_text(row_);
 }
 
 }  // namespace scout

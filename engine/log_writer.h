@@ -15,14 +15,16 @@ namespace scout {
 
 class LogWriter {
  public:
-  LogWriter(const std::string& path, const Model& model);  // throws Error if unwritable
+  // Every write is checked: a failure throws OutputError naming the file and the reason.
+  LogWriter(const std::string& path, const Model& model);
   ~LogWriter();
   LogWriter(const LogWriter&) = delete;
   LogWriter& operator=(const LogWriter&) = delete;
 
   // The first row fixes the controller channels; later new names are dropped.
   void write(const State& state, const Command& cmd);
-  // Writes the header if no row was written (a run that stopped at its first tick).
+  // Writes the header if no row was written (a run that stopped at its first tick),
+  // flushes and closes the file.
   void finish();
   void flush();
   const std::vector<std::string>& dropped_channels() const { return dropped_; }
@@ -32,7 +34,10 @@ class LogWriter {
   void header(const Command& cmd);
   void put(double v);
   void put_int(long v);
+  void put_text(const std::string& text);
+  [[noreturn]] void fail();
 
+  std::string path_;
   std::FILE* file_ = nullptr;
   const Model& model_;
   std::vector<std::string> channels_;

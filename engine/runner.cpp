@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 
 #include "engine/error.h"
@@ -181,6 +180,7 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
       std::max(1L, std::lround(1.0 / (sc.log_rate_hz * sim.config().control_dt_s)));
   size_t next_event = 0;
   Command cmd;
+  std::string output_error;  // the first output that could not be written
   Progress progress(opt.progress);
   const Clock::time_point t0 = Clock::now();
 
@@ -217,6 +217,9 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
   } catch (const DivergenceError& e) {
     summary.diverged = true;
     summary.error = std::string(e.what());
+  } catch (const OutputError& e) {  // the log cannot be written: the run is worth nothing
+    output_error = e.what();
+    summary.error = output_error;
   } catch (const Error& e) {
     summary.error = std::string(e.what());
   } catch (const std::exception& e) {  // never lose the log to an unexpected failure
@@ -245,12 +248,21 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
     summary.notes.push_back("ODE reported " + std::to_string(n) +
                             " solver warning(s) (LCP internal error); usually harmless");
   if (log) {
-    log->finish();
+    try {
+      if (output_error.empty()) log->finish();
+    } catch (const OutputError& e) {
+      output_error = e.what();
+    }
     for (const std::string& name : log->dropped_channels())
       summary.notes.push_back("channel '" + name +
                               "' first appeared after the first tick; not logged");
-    std::ofstream(opt.out_dir + "/summary.json") << summary_json(summary);
+    try {
+      write_text_file(opt.out_dir + "/summary.json", summary_json(summary));
+    } catch (const OutputError& e) {
+      if (output_error.empty()) output_error = e.what();
+    }
   }
+  if (!output_error.empty()) throw OutputError(output_error);
   return summary;
 }
 

@@ -35,7 +35,8 @@ Simulator make_simulator(const Scenario& scenario, const Model& model);
 void check_setup(const Scenario& scenario, const Model& model);
 
 // Never throws for script or divergence errors: they end up in Summary::error.
-// Throws Error only when the outputs cannot be written or the setup is invalid.
+// Throws OutputError when an output could not be written (a full disk: after trying
+// every file), Error when the setup is invalid.
 Summary run_scenario(const Scenario& scenario, const Model& model, Controller& controller,
                      const RunOptions& options);
 

@@ -43,6 +43,17 @@ TEST(Cli, ValuesThatMeanAHangAreRefusedWithTheirLimits) {
   EXPECT_TRUE(has(d, "'duration_s' needs a number of seconds above 0, at most 1e6")) << d.out;
 }
 
+TEST(Cli, AnOutputThatCannotBeWrittenIsAnErrorNamingTheFile) {
+  // A file size limit stands in for a full disk: writes past 200 KB fail (EFBIG, the
+  // signal ignored), as they would with no space left.
+  const std::string dir = test::temp_dir("cli_full");
+  const CliResult r = scoutsim("run examples/bound_open_loop.lua --out " + dir,
+                               "trap '' XFSZ; ulimit -f 200; exec");
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_TRUE(has(r, "scoutsim: error: cannot write " + dir + "/log.csv: File too large")) << r.out;
+  EXPECT_FALSE(has(r, "Outputs:")) << r.out;  // nothing reported as written that was not
+}
+
 TEST(Cli, RunWritesLogSummaryAndAParagraph) {
   const std::string dir = test::temp_dir("cli_run");
   const CliResult r = scoutsim("run examples/bound_open_loop.lua --duration 1 --out " + dir);
