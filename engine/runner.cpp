@@ -10,6 +10,7 @@
 #include "engine/error.h"
 #include "engine/gait_failure.h"
 #include "engine/log_writer.h"
+#include "engine/output_dir.h"
 #include "engine/simulator.h"
 
 namespace scout {
@@ -168,12 +169,11 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
   FailureState failure;
   check_posture(sc.final_posture, model, sim.state());  // a misspelt leg fails before the run
 
+  std::unique_ptr<OutputDir> out;
   std::unique_ptr<LogWriter> log;
   if (opt.write_files) {
-    std::error_code ec;
-    std::filesystem::create_directories(opt.out_dir, ec);
-    if (ec) throw Error("cannot create output directory " + opt.out_dir + ": " + ec.message());
-    log = std::make_unique<LogWriter>(opt.out_dir + "/log.csv", model);
+    out = std::make_unique<OutputDir>(opt.out_dir);
+    log = std::make_unique<LogWriter>(out->partial("log.csv"), model);
   }
   const long total_ticks = std::lround(sc.duration_s / sim.config().control_dt_s);
   const long log_every =
@@ -257,7 +257,8 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
       summary.notes.push_back("channel '" + name +
                               "' first appeared after the first tick; not logged");
     try {
-      write_text_file(opt.out_dir + "/summary.json", summary_json(summary));
+      write_text_file(out->partial("summary.json"), summary_json(summary));
+      if (output_error.empty()) out->commit();
     } catch (const OutputError& e) {
       if (output_error.empty()) output_error = e.what();
     }

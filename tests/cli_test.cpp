@@ -50,8 +50,39 @@ TEST(Cli, AnOutputThatCannotBeWrittenIsAnErrorNamingTheFile) {
   const CliResult r = scoutsim("run examples/bound_open_loop.lua --out " + dir,
                                "trap '' XFSZ; ulimit -f 200; exec");
   EXPECT_EQ(r.code, 3) << r.out;
-  EXPECT_TRUE(has(r, "scoutsim: error: cannot write " + dir + "/log.csv: File too large")) << r.out;
+  EXPECT_TRUE(has(r, "scoutsim: error: cannot write " + dir + "/log.csv.partial: File too large"))
+      << r.out;
   EXPECT_FALSE(has(r, "Outputs:")) << r.out;  // nothing reported as written that was not
+}
+
+TEST(Cli, ASecondRunIntoABusyFolderIsRefused) {
+  const std::string dir = test::temp_dir("cli_busy"), bin = SCOUTSIM_BIN;
+  // The first run takes about two seconds of wall time; the second starts while it runs.
+  const CliResult r =
+      test::shell(bin + " run examples/bound_open_loop.lua --duration 200 --quiet --out " + dir +
+                  " & sleep 0.5; " + bin + " run examples/bound_open_loop.lua --duration 1 --out " +
+                  dir + "; echo second=$?; wait; echo first=$?");
+  EXPECT_TRUE(has(r, "another scoutsim run is writing to " + dir)) << r.out;
+  EXPECT_TRUE(has(r, "second=3")) << r.out;
+  EXPECT_TRUE(has(r, "first=0")) << r.out;
+  // The folder holds the first run's outputs, whole.
+  const test::Csv log = test::read_csv(dir + "/log.csv");
+  EXPECT_NEAR(log.rows.back()[0], 199.999, 1e-9);
+  EXPECT_TRUE(has(CliResult{0, test::read_file(dir + "/summary.json")}, "\"sim_time_s\": 200"));
+}
+
+TEST(Cli, AFailedRunLeavesThePreviousOutputsWhole) {
+  // A run into a folder that holds a finished run, stopped by a write error: the old
+  // log and summary stay as they were, no partial file is left.
+  const std::string dir = test::temp_dir("cli_keep");
+  ASSERT_EQ(scoutsim("run examples/bound_open_loop.lua --duration 1 --quiet --out " + dir).code, 0);
+  const std::string old_log = test::read_file(dir + "/log.csv");
+  const CliResult r = scoutsim("run examples/bound_open_loop.lua --out " + dir,
+                               "trap '' XFSZ; ulimit -f 200; exec");
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_TRUE(old_log == test::read_file(dir + "/log.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/log.csv.partial"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/summary.json.partial"));
 }
 
 TEST(Cli, RunWritesLogSummaryAndAParagraph) {

@@ -123,16 +123,20 @@ struct CliResult {
   std::string out;  // stdout and stderr together
 };
 
-// `env` is prefixed to the command (e.g. "PATH=/nowhere").
-inline CliResult scoutsim(const std::string& args, const std::string& env = "") {
-  const std::string command = env + " " + std::string(SCOUTSIM_BIN) + " " + args + " 2>&1";
+// A shell command (sh), its stdout and stderr together.
+inline CliResult shell(const std::string& command) {
   CliResult r;
-  FILE* pipe = popen(command.c_str(), "r");
+  FILE* pipe = popen(("{ " + command + "; } 2>&1").c_str(), "r");
   std::array<char, 4096> buf{};
   while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) r.out.append(buf.data(), n);
   const int status = pclose(pipe);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// `env` is prefixed to the command (e.g. "PATH=/nowhere").
+inline CliResult scoutsim(const std::string& args, const std::string& env = "") {
+  return shell(env + " " + std::string(SCOUTSIM_BIN) + " " + args);
 }
 
 inline bool has(const CliResult& r, const std::string& text) {
