@@ -68,7 +68,7 @@ TEST(Cli, ASecondRunIntoABusyFolderIsRefused) {
   // The folder holds the first run's outputs, whole.
   const test::Csv log = test::read_csv(dir + "/log.csv");
   EXPECT_NEAR(log.rows.back()[0], 199.999, 1e-9);
-  EXPECT_TRUE(has(CliResult{0, test::read_file(dir + "/summary.json")}, "\"sim_time_s\": 200"));
+  EXPECT_NE(test::read_file(dir + "/summary.json").find("\"sim_time_s\": 200"), std::string::npos);
 }
 
 TEST(Cli, AFailedRunLeavesThePreviousOutputsWhole) {
