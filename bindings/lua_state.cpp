@@ -91,6 +91,13 @@ void State::open_safe_libs() {
   luaL_requiref(L_, LUA_TABLIBNAME, luaopen_table, 1);
   luaL_requiref(L_, LUA_UTF8LIBNAME, luaopen_utf8, 1);
   lua_pop(L_, 4);
+  // Strings share one metatable (its __index is the string library): a script may not
+  // change it, for itself or for the library code it calls.
+  lua_pushliteral(L_, "");
+  lua_getmetatable(L_, -1);
+  lua_pushliteral(L_, "locked");
+  lua_setfield(L_, -2, "__metatable");
+  lua_pop(L_, 2);
   seed_random(0);  // Lua seeds math.random from the clock and an address: runs would differ
 }
 

@@ -82,7 +82,7 @@ void check_leg(const Checker& c, const LegModel& leg, const std::string& p) {
     c.fail(p + ".sensor.stance_off_m", "must be below stance_on_m (hysteresis)",
            leg.sensor.stance_off_m);
   c.non_negative(p + ".sensor.unloading_rate_mps", leg.sensor.unloading_rate_mps);
-  c.non_negative(p + ".hip_limit_rad", leg.hip_limit_rad);
+  c.non_negative(p + ".hip_limit_deg", leg.hip_limit_rad * 180 / M_PI);  // as the file says it
 }
 
 }  // namespace
@@ -91,9 +91,12 @@ void validate(const Model& model) {
   Checker c{model};
   c.positive("gravity_mps2", model.gravity_mps2);
   c.positive("body.mass_kg", model.body.mass_kg);
+  // Named as the model file names them (the loader's order: roll, yaw, pitch; x, y, z).
+  const char* inertia[] = {"roll", "yaw", "pitch"};
+  const char* size[] = {"length_m", "height_m", "width_m"};
   for (int i = 0; i < 3; ++i) {
-    c.positive("body.inertia_kgm2[" + std::to_string(i + 1) + "]", model.body.inertia_kgm2[i]);
-    c.positive("body.size_m[" + std::to_string(i + 1) + "]", model.body.size_m[i]);
+    c.positive(std::string("body.inertia_kgm2.") + inertia[i], model.body.inertia_kgm2[i]);
+    c.positive(std::string("body.") + size[i], model.body.size_m[i]);
   }
   c.positive("contact.stiffness_npm", model.contact.stiffness_npm);
   c.non_negative("contact.body_friction", model.contact.body_friction);

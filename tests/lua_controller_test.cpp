@@ -82,6 +82,9 @@ TEST_F(LuaControllerTest, SandboxHasNoFilesProcessesOrLoaders) {
 
 TEST_F(LuaControllerTest, TheViewIsReadOnly) {
   EXPECT_NE(error_of("write_robot").find("read-only"), std::string::npos);
+  // The strings' metatable is locked: getmetatable("") gives a word, not the table.
+  EXPECT_NE(error_of("string_metatable").find("attempt to index a string value"), std::string::npos)
+      << error_of("string_metatable");
   EXPECT_NE(error_of("new_field").find("read-only"), std::string::npos);
 }
 

@@ -98,6 +98,17 @@ TEST(ModelLoader, ALegNameMustMakeAGoodLogColumn) {
   EXPECT_NE(error.find("letters, digits and '_' only"), std::string::npos) << error;
 }
 
+TEST(ModelLoader, ErrorsNameTheFieldAndValueAsTheFileWritesThem) {
+  std::string error = load_error("negative_pitch_inertia.lua");
+  EXPECT_NE(error.find("field 'body.inertia_kgm2.pitch' must be a positive number (got -1)"),
+            std::string::npos)
+      << error;
+  error = load_error("negative_hip_limit.lua");
+  EXPECT_NE(error.find("field 'legs[1].hip_limit_deg' must be zero or positive (got -10)"),
+            std::string::npos)
+      << error;
+}
+
 TEST(ModelLoader, FileMustReturnATable) {
   const std::string error = load_error("returns_number.lua");
   EXPECT_NE(error.find("tests/data/models/returns_number.lua"), std::string::npos) << error;

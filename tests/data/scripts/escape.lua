@@ -13,6 +13,7 @@ function C.control(robot, cmd, p)
   if p.what == "loop" then while true do end end
   if p.what == "leg_metatable" then setmetatable(robot.legs.front, {}) end
   if p.what == "cmd_metatable" then setmetatable(cmd.front, {}) end
+  if p.what == "string_metatable" then getmetatable("").__index = {} end
   if p.what == "view_metatable" then assert(getmetatable(robot.legs.front) == "read-only", "visible") end
 end
 return C
