@@ -48,7 +48,7 @@ struct Options {
   bool quiet = false, help = false;
   // Frames: the flags as given, checked by frame_options().
   std::string frames_dir, video_file, fps, size, camera;
-  bool no_overlay = false;
+  bool no_overlay = false, overwrite = false;
 };
 
 Options parse(const std::vector<std::string>& args) {
@@ -94,6 +94,8 @@ Options parse(const std::vector<std::string>& args) {
       o.camera = value("--camera");
     } else if (a == "--no-overlay") {
       o.no_overlay = true;
+    } else if (a == "--overwrite") {
+      o.overwrite = true;
     } else if (a == "--quiet" || a == "-q") {
       o.quiet = true;
     } else if (!a.empty() && a[0] == '-') {
@@ -151,6 +153,8 @@ bool wants_frames(const Options& o) { return !o.frames_dir.empty() || !o.video_f
 render::FrameOptions frame_options(const Options& o, const std::string& frames_dir) {
   render::FrameOptions f;
   f.dir = o.frames_dir.empty() ? frames_dir : o.frames_dir;
+  // The frames folder a video makes under --out is the run's own: reused freely.
+  f.overwrite = o.overwrite || o.frames_dir.empty();
   if (!o.fps.empty()) {
     char* end = nullptr;
     f.fps = std::strtod(o.fps.c_str(), &end);
@@ -167,8 +171,9 @@ render::FrameOptions frame_options(const Options& o, const std::string& frames_d
 }
 
 void reject_frame_flags(const Options& o) {
-  if (!o.fps.empty() || !o.size.empty() || !o.camera.empty() || o.no_overlay)
-    throw UsageError("--fps, --size, --camera and --no-overlay need --frames or --video");
+  if (!o.fps.empty() || !o.size.empty() || !o.camera.empty() || o.no_overlay || o.overwrite)
+    throw UsageError(
+        "--fps, --size, --camera, --no-overlay and --overwrite need --frames or --video");
 }
 
 // ---- commands ----------------------------------------------------------------------

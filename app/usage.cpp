@@ -41,6 +41,8 @@ const char* const kRunUsage =
     "  --camera MODE      follow (default: from the side, tracking the robot), side\n"
     "                     (orthographic), top, or fixed (stands where the run starts)\n"
     "  --no-overlay       leave out the time/speed panel and the distance labels\n"
+    "  --overwrite        replace the frame_*.png files a --frames folder holds\n"
+    "                     (without it such a folder is refused)\n"
     "  --video FILE       assemble the frames into FILE (e.g. run.mp4) with ffmpeg;\n"
     "                     frames go to DIR/frames unless --frames is given\n"
     "\n"

@@ -33,7 +33,7 @@ bool is_frame_file(const fs::path& p) {
 }
 
 // Creates `dir` and proves it writable, so a bad --frames fails before the run.
-void prepare_dir(const std::string& dir) {
+void prepare_dir(const std::string& dir, bool overwrite) {
   if (dir.empty()) throw Error("--frames needs a directory");
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -44,9 +44,15 @@ void prepare_dir(const std::string& dir) {
   if (!f) throw Error("--frames " + dir + ": cannot write there: " + std::strerror(errno));
   std::fclose(f);
   fs::remove(probe, ec);
-  // Frames of an earlier, longer run would otherwise end up in the video.
+  // Frames of an earlier, longer run would otherwise end up in the video; a user's
+  // folder of frames is not emptied unasked.
+  std::vector<fs::path> old;
   for (const fs::directory_entry& e : fs::directory_iterator(dir, ec))
-    if (e.is_regular_file() && is_frame_file(e.path())) fs::remove(e.path(), ec);
+    if (e.is_regular_file() && is_frame_file(e.path())) old.push_back(e.path());
+  if (!old.empty() && !overwrite)
+    throw Error("--frames " + dir + " already holds " + std::to_string(old.size()) +
+                " frame_*.png files: choose another folder, or add --overwrite to replace them");
+  for (const fs::path& p : old) fs::remove(p, ec);
 }
 
 }  // namespace
@@ -89,7 +95,7 @@ FrameRecorder::FrameRecorder(const FrameOptions& options) {
   if (options.width < 16 || options.height < 16 || options.width > 8192 || options.height > 8192)
     throw Error("--size must be 16 to 8192 pixels each way");
   if (options.png_level < 0 || options.png_level > 9) throw Error("PNG level must be 0..9");
-  prepare_dir(options.dir);
+  prepare_dir(options.dir, options.overwrite);
   impl_ = std::make_unique<Impl>(options);
 }
 

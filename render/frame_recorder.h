@@ -13,7 +13,8 @@
 namespace scout::render {
 
 struct FrameOptions {
-  std::string dir;                // created if missing; old frame_*.png in it are removed
+  std::string dir;                // created if missing
+  bool overwrite = false;         // old frame_*.png in dir are removed; else refused
   double fps = 30;                // frames per simulated second, 0 < fps <= 1000
   int width = 640, height = 480;  // px
   CameraMode camera = CameraMode::follow;

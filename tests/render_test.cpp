@@ -499,6 +499,21 @@ TEST(RenderCli, UnwritableFramesDirectoryExitsThree) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/log.csv")) << "ran despite the bad directory";
 }
 
+TEST(RenderCli, AFolderThatHoldsFramesIsRefusedUnlessOverwriting) {
+  const std::string dir = test::temp_dir("cli_frames_kept");
+  const std::string run = std::string(kBound) + "--out " + dir + " --fps 20 --frames " + dir + "/f";
+  ASSERT_EQ(scoutsim(run).code, 0);
+  const CliResult again = scoutsim(run);
+  EXPECT_EQ(again.code, 3) << again.out;
+  EXPECT_TRUE(has(again, "--frames " + dir + "/f already holds 5 frame_*.png files")) << again.out;
+  EXPECT_TRUE(has(again, "--overwrite")) << again.out;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/f/frame_00004.png"));  // left as they were
+  const CliResult over = scoutsim(run + " --fps 10 --overwrite");
+  EXPECT_EQ(over.code, 0) << over.out;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/f/frame_00001.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/f/frame_00004.png"));  // the old ones are gone
+}
+
 TEST(RenderCli, VideoWithoutFfmpegSaysSoBeforeRunning) {
   const std::string dir = test::temp_dir("cli_no_ffmpeg");
   // An empty PATH hides any installed ffmpeg.
