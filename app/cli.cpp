@@ -221,10 +221,12 @@ int cmd_run(const Options& o) {
   if (wants_frames(o)) {
     if (!o.video_file.empty()) {
       render::require_ffmpeg();
-      std::filesystem::path parent = std::filesystem::path(o.video_file).parent_path();
-      if (parent.empty()) parent = ".";
-      if (!std::filesystem::is_directory(parent))
-        throw Error("--video " + o.video_file + ": no directory " + parent.string());
+      const std::filesystem::path parent = std::filesystem::path(o.video_file).parent_path();
+      std::error_code ec;
+      if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+      if (ec)
+        throw Error("--video " + o.video_file + ": cannot create " + parent.string() + ": " +
+                    ec.message());
     }
     frames = std::make_unique<render::FrameRecorder>(fo);
   }

@@ -532,7 +532,20 @@ TEST(RenderCli, VideoWhenFfmpegIsInstalled) {
                                "--video " + dir + "/run.mp4");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_TRUE(std::filesystem::exists(dir + "/frames/frame_00004.png"));
-  EXPECT_GT(std::filesystem::file_size(dir + "/run.mp4"), 1000u);
+  EXPECT_GT(std::filesystem::file_size(dir + "/run.mp4"), 1000u);  // in the new --out folder
+}
+
+TEST(RenderCli, AVideoNameIsNeverReadAsAnFfmpegOption) {
+  if (find_program("ffmpeg").empty()) GTEST_SKIP() << "ffmpeg is not installed";
+  const std::string dir = test::temp_dir("cli_video_name");
+  std::filesystem::create_directories(dir);
+  const std::string bin = SCOUTSIM_BIN, examples = std::string(SCOUT_SOURCE_DIR) + "/examples";
+  const CliResult r =
+      test::shell("cd " + dir + " && " + bin + " run " + examples +
+                  "/bound_open_loop.lua --duration 0.2 --quiet --out o --video -y.mp4");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_GT(std::filesystem::file_size(dir + "/-y.mp4"), 1000u);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/.-y.partial.mp4"));
 }
 
 TEST(RenderCli, BenchRenderPrintsFramesPerSecond) {

@@ -7,6 +7,7 @@ packages=(
   cmake g++ make pkg-config            # build
   libode-dev liblua5.4-dev libeigen3-dev libgtest-dev   # engine, bindings, tests
   libosmesa6-dev libpng-dev            # offscreen frames
+  ffmpeg                               # --video (and its test)
   python3 python3-matplotlib python3-numpy              # plots (tools/plot.py)
 )
 
