@@ -151,9 +151,9 @@ int safe_require(lua_State* L) {
   return luaL_error(L, "module '%s' not found in the controller library", name);
 }
 
-// base("other.lua"): see State::enable_base.
-int data_base(lua_State* L) {
-  const char* name = luaL_checkstring(L, 1);
+// The file base(name) means: next to the file that calls it. Plain C++: its strings
+// are gone before data_base can raise a Lua error (a longjmp skips destructors).
+std::string base_file(lua_State* L, const char* name) {
   lua_Debug ar;
   std::string dir = ".";
   if (lua_getstack(L, 1, &ar) && lua_getinfo(L, "S", &ar) && ar.source[0] == '@') {
@@ -161,13 +161,27 @@ int data_base(lua_State* L) {
         std::filesystem::path(self_of(L)->path_of(ar.source + 1)).parent_path().string();
     if (!caller.empty()) dir = caller;
   }
+  const std::string file = (std::filesystem::path(dir) / name).lexically_normal().string();
+  self_of(L)->remember_source(file);
+  return file;
+}
+
+// Pushes base_file(name); every C++ object is destroyed on return.
+void push_base_file(lua_State* L, const char* name) {
+  const std::string file = base_file(L, name);
+  lua_pushlstring(L, file.data(), file.size());
+}
+
+// base("other.lua"): see State::enable_base. No C++ object lives in this frame, which
+// raises Lua errors and calls the other file (whose errors pass through it).
+int data_base(lua_State* L) {
+  const char* name = luaL_checkstring(L, 1);
   lua_getfield(L, LUA_REGISTRYINDEX, "scout.base_depth");
   const lua_Integer depth = lua_tointeger(L, -1);
   lua_pop(L, 1);
   if (depth >= 8) return luaL_error(L, "base('%s'): scenarios nest more than 8 deep", name);
-  const std::string file = (std::filesystem::path(dir) / name).lexically_normal().string();
-  self_of(L)->remember_source(file);
-  if (luaL_loadfilex(L, file.c_str(), "t") != LUA_OK) {
+  push_base_file(L, name);  // 2
+  if (luaL_loadfilex(L, lua_tostring(L, 2), "t") != LUA_OK) {
     luaL_where(L, 1);  // the calling file:line, then the loader's message
     lua_pushfstring(L, "base('%s'): %s", name, lua_tostring(L, -2));
     lua_concat(L, 2);
