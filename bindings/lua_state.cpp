@@ -33,7 +33,11 @@ State::State(size_t memory_limit_bytes) : limit_(memory_limit_bytes) {
   arm_budget();
 }
 
-void State::arm_budget() { lua_sethook(L_, &State::count_hook, LUA_MASKCOUNT, kHookEvery); }
+void State::arm_budget() {
+  spent_ = 0;
+  tripped_ = false;
+  lua_sethook(L_, &State::count_hook, LUA_MASKCOUNT, kHookEvery);
+}
 
 State::~State() {
   if (L_) lua_close(L_);
@@ -56,8 +60,13 @@ void* State::alloc(void* ud, void* ptr, size_t osize, size_t nsize) {
 void State::count_hook(lua_State* L, lua_Debug* ar) {
   State* self = self_of(L);
   self->spent_ += kHookEvery;
-  if (self->spent_ > self->budget_) {
-    self->spent_ = 0;
+  if (self->spent_ > self->budget_ || self->tripped_) {
+    // Once past the budget the call stays stopped: every instruction raises the error
+    // again, so a script's own pcall cannot swallow it and carry on.
+    if (!self->tripped_) {
+      self->tripped_ = true;
+      lua_sethook(L, &State::count_hook, LUA_MASKCOUNT, 1);
+    }
     lua_getinfo(L, "Sl", ar);
     luaL_error(L,
                "%s:%d: script ran past its instruction budget (%d million) in one call: "
@@ -86,6 +95,11 @@ void State::open_safe_libs() {
     lua_setfield(L_, -2, key.c_str());
   }
   lua_pop(L_, 1);
+  // setmetatable refuses __gc: finalizers run when the collector decides, outside any
+  // call's instruction budget, and their errors are swallowed.
+  lua_getglobal(L_, "setmetatable");
+  lua_pushcclosure(L_, &State::safe_setmetatable, 1);
+  lua_setglobal(L_, "setmetatable");
   luaL_requiref(L_, LUA_MATHLIBNAME, luaopen_math, 1);
   luaL_requiref(L_, LUA_STRLIBNAME, luaopen_string, 1);
   luaL_requiref(L_, LUA_TABLIBNAME, luaopen_table, 1);
@@ -99,6 +113,22 @@ void State::open_safe_libs() {
   lua_setfield(L_, -2, "__metatable");
   lua_pop(L_, 2);
   seed_random(0);  // Lua seeds math.random from the clock and an address: runs would differ
+}
+
+int State::safe_setmetatable(lua_State* L) {
+  if (lua_type(L, 2) == LUA_TTABLE) {
+    lua_pushliteral(L, "__gc");
+    const bool gc = lua_rawget(L, 2) != LUA_TNIL;
+    lua_pop(L, 1);
+    if (gc)
+      return luaL_error(L,
+                        "setmetatable: __gc is not allowed in scripts (finalizers run outside the "
+                        "instruction budget)");
+  }
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, 1);
+  return 1;
 }
 
 void State::seed_random(long long seed) {

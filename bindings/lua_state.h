@@ -59,6 +59,7 @@ class State {
  private:
   static void* alloc(void* ud, void* ptr, size_t osize, size_t nsize);
   static void count_hook(lua_State* L, lua_Debug* ar);
+  static int safe_setmetatable(lua_State* L);
   void arm_budget();
   std::string pop_error();
   int load_file(const std::string& path, const std::string& display, std::string& error);
@@ -67,6 +68,7 @@ class State {
   size_t used_ = 0, limit_ = 0;
   long budget_ = 50'000'000;
   long spent_ = 0;
+  bool tripped_ = false;  // the current call ran past its budget
   std::vector<std::string> sources_;
   std::map<std::string, std::string> paths_;  // display name -> file, where they differ
 };
@@ -82,8 +84,10 @@ void State::run_file(const std::string& path, const std::string& display, int nr
 
 template <class ErrorT>
 void State::call(int nargs, int nresults) {
-  spent_ = 0;
-  if (lua_pcall(L_, nargs, nresults, 0) != LUA_OK) throw ErrorT(pop_error());
+  arm_budget();
+  const int status = lua_pcall(L_, nargs, nresults, 0);
+  if (tripped_) arm_budget();  // the next call starts afresh
+  if (status != LUA_OK) throw ErrorT(pop_error());
 }
 
 template <class ErrorT>

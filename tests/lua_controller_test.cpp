@@ -119,6 +119,20 @@ TEST_F(LuaControllerTest, EndlessLoopIsStopped) {
   EXPECT_NE(e.find("escape.lua:13:"), std::string::npos) << e;
 }
 
+TEST_F(LuaControllerTest, AScriptsOwnPcallCannotSwallowTheBudget) {
+  // while true do pcall(function() while true do end end) end: once past its budget a
+  // call stays stopped, so the run ends with the budget error instead of hanging.
+  const std::string e = error_of("pcall_loop");
+  EXPECT_NE(e.find("instruction budget"), std::string::npos) << e;
+  EXPECT_NE(e.find("escape.lua:15:"), std::string::npos) << e;
+}
+
+TEST_F(LuaControllerTest, FinalizersAreRefused) {
+  const std::string e = error_of("gc");
+  EXPECT_NE(e.find("__gc is not allowed"), std::string::npos) << e;
+  EXPECT_NE(e.find("escape.lua:17:"), std::string::npos) << e;
+}
+
 // The view is refreshed each tick without the instruction budget: a metamethod a
 // script slipped onto a view table would run unbounded there. So no view or command
 // metatable can be replaced or read.

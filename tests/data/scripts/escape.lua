@@ -11,6 +11,10 @@ function C.control(robot, cmd, p)
   if p.what == "cmd_leg" then cmd.front = 5 end
   if p.what == "torque_word" then cmd.front.torque_nm = "big" end
   if p.what == "loop" then while true do end end
+  if p.what == "pcall_loop" then
+    while true do pcall(function() while true do end end) end
+  end
+  if p.what == "gc" then setmetatable({}, { __gc = function() while true do end end }) end
   if p.what == "leg_metatable" then setmetatable(robot.legs.front, {}) end
   if p.what == "cmd_metatable" then setmetatable(cmd.front, {}) end
   if p.what == "string_metatable" then getmetatable("").__index = {} end
