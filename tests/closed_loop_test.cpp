@@ -183,6 +183,34 @@ TEST(ClosedLoop, Fig2_25EveryTorqueSpeedPointInsideTheRegion) {
   for (const LegSummary& l : r.summary.legs) EXPECT_LT(l.max_hip_rate_dps, 1.2 * 285.0);
 }
 
+// Fig. 2-25 against the region worked out by hand from Table 2.4 rather than the
+// bounds the engine logs: per motor, N = 72.38 * 48/28, Kt N = 4.826712 N m/A,
+// no-load speed 24 / 4.826712 = 4.97233 rad/s, slope 0.7 / (0.6528 * 4.826712^2) =
+// 0.0460273 rad/s per N m (R = 0.7 ohm, models/scout2_planar.lua), current limit
+// 0.6528 * 4.826712 * 12 = 37.8105 N m; a planar leg has two motors.
+TEST(ClosedLoop, Fig2_25EveryPointInsideTheHandComputedRegion) {
+  constexpr double kNoLoad = 4.97233, kSlope = 0.0460273, kLimit = 37.8105, kMotors = 2;
+  int checked = 0, on_the_line = 0;
+  for (const char* example : {"bound_closed_loop", "bound_open_loop"}) {
+    const Csv& log = run_example(example).log;
+    for (const char* leg : {"front", "back"}) {
+      const std::string L = leg;
+      const size_t rate = log.column(L + "_hip_rate_dps"), tq = log.column(L + "_torque_nm");
+      for (const auto& row : log.rows) {
+        const double w = row[rate] * M_PI / 180;
+        const double hi = kMotors * std::min(kLimit, (kNoLoad - w) / kSlope);
+        const double lo = kMotors * std::max(-kLimit, (-kNoLoad - w) / kSlope);
+        ASSERT_LE(row[tq], hi + 1e-3) << example << " " << leg << " t " << row[0];
+        ASSERT_GE(row[tq], lo - 1e-3) << example << " " << leg << " t " << row[0];
+        ++checked;
+        on_the_line += std::abs(row[tq] - hi) < 0.05 || std::abs(row[tq] - lo) < 0.05;
+      }
+    }
+  }
+  EXPECT_GT(checked, 40000);
+  EXPECT_GT(on_the_line, 100);  // the region is met, not merely stayed far from
+}
+
 TEST(ClosedLoop, Fig2_26SpeedStepsDownWithTheTouchdownOffsets) {
   // Thesis: 1.1, 0.9, 0.7, 0.6, 0.5 m/s; +-0.08 m/s on the last 1.5 s of each 3 s step
   // (steps from 3 s, after the C1 start). The offsets are the example's choice.
