@@ -19,10 +19,6 @@ local open_loop = require("open_loop")
 
 local C = {}
 
--- The touchdown target is logged as target_leg_<leg>_deg (a leg angle) or
--- target_hip_<leg>_deg (a hip angle): the summary compares it with the angle the leg
--- has when its toe lands.
-
 -- Parameter names per leg, built once (string building every tick is slow).
 local keys = {}
 
@@ -36,12 +32,15 @@ local function keys_for(name)
 end
 
 function C.init(robot, p)
-  local kind = p.angle_mode == "hip" and "target_hip_" or "target_leg_"
-  for _, leg in ipairs(robot.legs) do keys_for(leg.name).target = kind .. leg.name .. "_deg" end
   assert(p.angle_mode == "leg" or p.angle_mode == "hip",
          "angle_mode must be 'leg' or 'hip' (got " .. tostring(p.angle_mode) .. ")")
+  -- The touchdown target is logged as target_leg_<leg>_deg (a leg angle) or
+  -- target_hip_<leg>_deg (a hip angle): the summary compares it with the angle the leg
+  -- has when its toe lands.
+  local kind = p.angle_mode == "hip" and "target_hip_" or "target_leg_"
   for _, leg in ipairs(robot.legs) do
     local k = keys_for(leg.name)
+    k.target = kind .. leg.name .. "_deg"
     assert(type(p[k.touchdown]) == "number", "missing parameter " .. k.touchdown)
     assert(type(p[k.torque]) == "number", "missing parameter " .. k.torque)
   end
