@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -75,6 +76,48 @@ void State::count_hook(lua_State* L, lua_Debug* ar) {
   }
 }
 
+namespace {
+
+// A Lua pattern with k repetitions ('*', '+', '-', '?') can backtrack through about
+// C(n + k, k) ways on a subject of n characters, all inside one C call where the
+// instruction budget never looks. Refuse a match whose worst case passes 1e8 steps.
+double pattern_worst_case(const char* p, size_t subject_len) {
+  int repeats = 0;
+  for (; *p; ++p) {
+    if (*p == '%' && p[1]) {
+      ++p;
+    } else if (*p == '[') {
+      for (++p; *p && *p != ']'; ++p)
+        if (*p == '%' && p[1]) ++p;
+      if (!*p) break;
+    } else if (*p == '*' || *p == '+' || *p == '-' || *p == '?') {
+      ++repeats;
+    }
+  }
+  double ways = 1;
+  for (int i = 1; i <= repeats && ways < 1e30; ++i) ways *= double(subject_len + i) / i;
+  return repeats >= 2 ? ways : 0;
+}
+
+int guarded_match(lua_State* L) {
+  const bool is_find = lua_toboolean(L, lua_upvalueindex(2));
+  if (lua_type(L, 2) == LUA_TSTRING && !(is_find && lua_toboolean(L, 4))) {
+    size_t n = 0;
+    lua_tolstring(L, 1, &n);  // (a number subject is converted in place, as string.* does)
+    if (pattern_worst_case(lua_tostring(L, 2), n) > 1e8)
+      return luaL_error(L,
+                        "pattern '%s' could backtrack for hours on a %d-character string "
+                        "(the sandbox refuses patterns with many repetitions on long strings)",
+                        lua_tostring(L, 2), static_cast<int>(n));
+  }
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, LUA_MULTRET);
+  return lua_gettop(L);
+}
+
+}  // namespace
+
 void State::open_safe_libs() {
   luaL_requiref(L_, LUA_GNAME, luaopen_base, 1);
   lua_pop(L_, 1);
@@ -102,6 +145,12 @@ void State::open_safe_libs() {
   lua_setglobal(L_, "setmetatable");
   luaL_requiref(L_, LUA_MATHLIBNAME, luaopen_math, 1);
   luaL_requiref(L_, LUA_STRLIBNAME, luaopen_string, 1);
+  for (const char* name : {"find", "match", "gmatch", "gsub"}) {
+    lua_getfield(L_, -1, name);
+    lua_pushboolean(L_, std::strcmp(name, "find") == 0);
+    lua_pushcclosure(L_, guarded_match, 2);
+    lua_setfield(L_, -2, name);
+  }
   luaL_requiref(L_, LUA_TABLIBNAME, luaopen_table, 1);
   luaL_requiref(L_, LUA_UTF8LIBNAME, luaopen_utf8, 1);
   lua_pop(L_, 4);

@@ -127,10 +127,19 @@ TEST_F(LuaControllerTest, AScriptsOwnPcallCannotSwallowTheBudget) {
   EXPECT_NE(e.find("escape.lua:15:"), std::string::npos) << e;
 }
 
+TEST_F(LuaControllerTest, APatternThatWouldBacktrackForHoursIsRefused) {
+  // string.find(("a"):rep(30), ("a*"):rep(30) .. "b") runs inside one C call, where the
+  // instruction budget never looks; ordinary patterns still work.
+  const std::string e = error_of("backtrack");
+  EXPECT_NE(e.find("could backtrack for hours on a 30-character string"), std::string::npos) << e;
+  EXPECT_NE(e.find("escape.lua:17:"), std::string::npos) << e;
+  EXPECT_EQ(error_of("fine_patterns"), "");
+}
+
 TEST_F(LuaControllerTest, FinalizersAreRefused) {
   const std::string e = error_of("gc");
   EXPECT_NE(e.find("__gc is not allowed"), std::string::npos) << e;
-  EXPECT_NE(e.find("escape.lua:17:"), std::string::npos) << e;
+  EXPECT_NE(e.find("escape.lua:24:"), std::string::npos) << e;
 }
 
 // The view is refreshed each tick without the instruction budget: a metamethod a

@@ -14,6 +14,13 @@ function C.control(robot, cmd, p)
   if p.what == "pcall_loop" then
     while true do pcall(function() while true do end end) end
   end
+  if p.what == "backtrack" then string.find(("a"):rep(30), ("a*"):rep(30) .. "b") end
+  if p.what == "fine_patterns" then
+    assert(("front_left"):find("front") == 1)
+    assert(string.match("leg 12", "%d+") == "12")
+    assert(select(2, string.gsub("a,b,c", ",", ";")) == 2)
+    assert(("x"):rep(100000):find("x*y*", 1, true) == nil)  -- plain: no pattern at all
+  end
   if p.what == "gc" then setmetatable({}, { __gc = function() while true do end end }) end
   if p.what == "leg_metatable" then setmetatable(robot.legs.front, {}) end
   if p.what == "cmd_metatable" then setmetatable(cmd.front, {}) end
