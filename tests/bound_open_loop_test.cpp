@@ -110,14 +110,20 @@ TEST(BoundOpenLoop, TorquesStayInTheMotorRegionAndSlipLimits) {
 }
 
 TEST(BoundOpenLoop, AcceleratesFromRestToSteadySpeed) {
-  // Fig. 3-4: from zero speed the simulated bound settles in about 3 s.
+  // Fig. 3-4: from zero speed the simulated bound settles in about 3 s ("a response
+  // time of 3.0 s"). It must really run (a robot that stands still has a steady speed
+  // too): over 2.5-3.5 s within 10 % of its speed over 8-10 s, which is a run's, not a
+  // stand's. The thesis's 1.2 m/s: DISABLED_Fig2_17SpeedAndPitchAmplitude.
   const Csv& log = fig_2_17().log;
   const size_t x = log.column("x");
   auto speed_over = [&](double t0, double t1) {
     return (log.rows[size_t(t1 * 1000) - 1][x] - log.rows[size_t(t0 * 1000) - 1][x]) / (t1 - t0);
   };
-  EXPECT_LT(speed_over(0.001, 0.5), 0.6);
-  EXPECT_NEAR(speed_over(3.0, 5.0), speed_over(8.0, 10.0), 0.05);
+  const double steady = speed_over(8.0, 10.0);
+  EXPECT_GT(steady, 0.8);  // measured 0.99 m/s
+  EXPECT_LT(speed_over(0.001, 0.5), 0.6 * steady);
+  EXPECT_GT(speed_over(2.5, 3.5), 0.9 * steady);
+  EXPECT_NEAR(speed_over(3.0, 5.0), steady, 0.05);
 }
 
 // Not reproduced since the legs land at 18 deg (docs/results.md): they sweep 22.9 deg.
