@@ -52,18 +52,12 @@ std::string field_message(const std::string& error) {
                                                                        : error;
 }
 
-void read_native(lua::Table t, NativeConfig& n) {
+// A table of settings named "<prefix><key>" (native = {...}, failure = {...}), each set
+// as --set would set it.
+void read_settings(lua::Table t, const std::string& prefix, Scenario& s) {
   for (const std::string& key : t.keys()) {
     std::string error;
-    if (!set_native_value(n, "native." + key, read_value(t, key), error))
-      t.fail(key, field_message(error));
-  }
-}
-
-void read_failure(lua::Table t, FailureConfig& f) {
-  for (const std::string& key : t.keys()) {
-    std::string error;
-    if (!set_failure_value(f, "failure." + key, read_value(t, key), error))
+    if (!set_scenario_value(s, prefix + key, read_value(t, key), error))
       t.fail(key, field_message(error));
   }
 }
@@ -182,9 +176,9 @@ Scenario load_scenario(const std::string& path) {
   if (!(s.log_rate_hz > 0)) root.fail("log_rate_hz", "must be positive");
   s.sim.ground_friction = root.number_or("friction", -1.0);
   if (root.has("friction") && s.sim.ground_friction < 0) root.fail("friction", "must be >= 0");
-  if (root.has("native")) read_native(root.table("native"), s.sim.native);
+  if (root.has("native")) read_settings(root.table("native"), "native.", s);
   if (root.has("initial")) read_initial(root.table("initial"), s);
-  if (root.has("failure")) read_failure(root.table("failure"), s.failure);
+  if (root.has("failure")) read_settings(root.table("failure"), "failure.", s);
   if (root.has("params")) {
     lua::Table params = root.table("params");
     for (const std::string& key : params.keys()) s.params[key] = read_value(params, key);

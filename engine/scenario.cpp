@@ -42,6 +42,25 @@ bool set_number(const Number& num, const ParamValue& v, std::string& error) {
   return true;
 }
 
+// Applies a "failure.<name>" change (engine/gait_failure.h); false with a message.
+bool set_failure_value(FailureConfig& f, const std::string& name, const ParamValue& v,
+                       std::string& error) {
+  if (name == "failure.detect") return need(as_flag(v, f.detect), name, "true or false", error);
+  const Number numbers[] = {
+      {"failure.stop_after_s", &f.stop_after_s, -1e300, 1e300,
+       "a number of seconds (< 0: run to the end)"},
+      {"failure.pitch_limit_deg", &f.pitch_limit_deg, -1e300, 180,
+       "a number of degrees up to 180 (< 0: the model's own bound)"},
+      {"failure.behind_deg", &f.behind_deg, -1e-12, 90, "a number of degrees from 0 to 90"},
+      {"failure.stub_s", &f.stub_s, 0, 10, "a number of seconds above 0, at most 10"},
+      {"failure.drag_s", &f.drag_s, 0, 10, "a number of seconds above 0, at most 10"},
+  };
+  for (const Number& num : numbers)
+    if (name == num.name) return set_number(num, v, error);
+  error = "unknown setting '" + name + "'";
+  return false;
+}
+
 }  // namespace
 
 bool set_native_value(NativeConfig& n, const std::string& name, const ParamValue& v,
@@ -67,24 +86,6 @@ bool set_native_value(NativeConfig& n, const std::string& name, const ParamValue
       {"native.accel_threshold_mps2", &sd.accel_threshold_mps2, 0, 1e9},
       {"native.dynamic_friction_ratio", &sd.dynamic_friction_ratio, 0, 1},
       {"native.sensor_seed", &n.sensor_seed, 0, 4e9},
-  };
-  for (const Number& num : numbers)
-    if (name == num.name) return set_number(num, v, error);
-  error = "unknown setting '" + name + "'";
-  return false;
-}
-
-bool set_failure_value(FailureConfig& f, const std::string& name, const ParamValue& v,
-                       std::string& error) {
-  if (name == "failure.detect") return need(as_flag(v, f.detect), name, "true or false", error);
-  const Number numbers[] = {
-      {"failure.stop_after_s", &f.stop_after_s, -1e300, 1e300,
-       "a number of seconds (< 0: run to the end)"},
-      {"failure.pitch_limit_deg", &f.pitch_limit_deg, -1e300, 180,
-       "a number of degrees up to 180 (< 0: the model's own bound)"},
-      {"failure.behind_deg", &f.behind_deg, -1e-12, 90, "a number of degrees from 0 to 90"},
-      {"failure.stub_s", &f.stub_s, 0, 10, "a number of seconds above 0, at most 10"},
-      {"failure.drag_s", &f.drag_s, 0, 10, "a number of seconds above 0, at most 10"},
   };
   for (const Number& num : numbers)
     if (name == num.name) return set_number(num, v, error);

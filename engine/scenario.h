@@ -54,11 +54,6 @@ inline bool valid_start_height(double height_m) {
   return height_m > 0 && height_m <= kMaxStartHeight_m;
 }
 
-// Applies a "failure.<name>" change. Returns false (with a message) when the name or
-// the value is wrong.
-bool set_failure_value(FailureConfig& failure, const std::string& name, const ParamValue& value,
-                       std::string& error);
-
 // Names a user may set, for error messages.
 std::vector<std::string> settable_names(const Scenario& scenario);
 
