@@ -78,6 +78,15 @@ void State::count_hook(lua_State* L, lua_Debug* ar) {
 
 namespace {
 
+// The tail of a guard around a library function: calls the function it wraps (upvalue
+// 1) with the guard's arguments and returns all its results.
+int call_wrapped(lua_State* L) {
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, LUA_MULTRET);
+  return lua_gettop(L);
+}
+
 // A Lua pattern with k repetitions ('*', '+', '-', '?') can backtrack through about
 // C(n + k, k) ways on a subject of n characters, all inside one C call where the
 // instruction budget never looks. Refuse a match whose worst case passes 1e8 steps.
@@ -110,10 +119,7 @@ int guarded_match(lua_State* L) {
                         "(the sandbox refuses patterns with many repetitions on long strings)",
                         lua_tostring(L, 2), static_cast<int>(n));
   }
-  lua_pushvalue(L, lua_upvalueindex(1));
-  lua_insert(L, 1);
-  lua_call(L, lua_gettop(L) - 1, LUA_MULTRET);
-  return lua_gettop(L);
+  return call_wrapped(L);
 }
 
 }  // namespace
@@ -174,10 +180,7 @@ int State::safe_setmetatable(lua_State* L) {
                         "setmetatable: __gc is not allowed in scripts (finalizers run outside the "
                         "instruction budget)");
   }
-  lua_pushvalue(L, lua_upvalueindex(1));
-  lua_insert(L, 1);
-  lua_call(L, lua_gettop(L) - 1, 1);
-  return 1;
+  return call_wrapped(L);
 }
 
 void State::seed_random(long long seed) {
