@@ -138,9 +138,10 @@ void settle_crash_and_posture(const Scenario& sc, const Model& model, const Stat
 }
 
 // Gait failures are looked for in running scenarios; a sequence that states its final
-// posture lies down on purpose.
-FailureConfig failure_config(const Scenario& sc) {
+// posture lies down on purpose. The pitch bound is resolved here once, not every tick.
+FailureConfig failure_config(const Scenario& sc, const Model& model) {
   FailureConfig f = sc.failure;
+  f.pitch_limit_deg = pitch_limit_deg(model, f);
   if (sc.final_posture.declared) {
     f.detect = false;
     f.stop_after_s = -1;
@@ -165,7 +166,7 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
   SummaryRecorder recorder(model);
   TurnRecorder turn(model);
   TouchdownRecorder touchdowns(model);
-  const FailureConfig failure_cfg = failure_config(sc);
+  const FailureConfig failure_cfg = failure_config(sc, model);
   FailureState failure;
   check_posture(sc.final_posture, model, sim.state());  // a misspelt leg fails before the run
 
@@ -242,7 +243,7 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
   turn.finish(summary.turn);
   summary.touchdown_angles = touchdowns.finish(0.5 * sim.state().t_s);
   summary.failure_detection = failure_cfg.detect;
-  summary.pitch_limit_deg = pitch_limit_deg(model, failure_cfg);
+  summary.pitch_limit_deg = failure_cfg.pitch_limit_deg;
   settle_crash_and_posture(sc, model, sim.state(), failure, summary);
   if (const long n = Physics::solver_messages() - solver_messages_before)
     summary.notes.push_back("ODE reported " + std::to_string(n) +
