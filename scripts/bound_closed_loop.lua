@@ -73,14 +73,14 @@ end
 -- The target's own rate (it moves with the speed), for the servo's damping term: the
 -- difference since the leg's previous flight tick, bounded so that a step (a new
 -- stance time at lift-off) does not kick the leg.
-local last_target = {}
+local last_gamma, last_t = {}, {}  -- per leg: the previous flight tick's target, time
 local TICK_S = 0.001  -- s, the engine calls control every 1 ms of simulated time
 
 local function target_rate(robot, leg, gamma)
-  local last = last_target[leg.name]
-  last_target[leg.name] = { gamma = gamma, t = robot.t_s }
-  if not last or robot.t_s - last.t > 1.5 * TICK_S then return 0 end
-  return servo.clamp((gamma - last.gamma) / (robot.t_s - last.t), -2, 2)
+  local g, t = last_gamma[leg.name], last_t[leg.name]
+  last_gamma[leg.name], last_t[leg.name] = gamma, robot.t_s
+  if not g or robot.t_s - t > 1.5 * TICK_S then return 0 end
+  return servo.clamp((gamma - g) / (robot.t_s - t), -2, 2)
 end
 
 local function flight_torque(robot, leg, k, p, jumping, cmd)
