@@ -13,6 +13,10 @@ size_t first_at(const std::vector<double>& t, double t_from) {
 
 }  // namespace
 
+double steady_window_start_s(double t_end_s) {
+  return std::max(0.5 * t_end_s, t_end_s - kSteadyWindowS);
+}
+
 Oscillation oscillation(const std::vector<double>& t, const std::vector<double>& y, double t_from) {
   Oscillation out;
   const size_t i0 = first_at(t, t_from);

@@ -7,6 +7,14 @@
 
 namespace scout {
 
+// The steady-state figures of a run are measured over its second half, but never over
+// more than its last kSteadyWindowS: an hour-long run is judged on its last minute,
+// and what the summary keeps in memory stays flat however long the run.
+constexpr double kSteadyWindowS = 60.0;  // s
+
+// The start of that window for a run whose last sample is at t_end_s.
+double steady_window_start_s(double t_end_s);
+
 struct Oscillation {
   double amplitude = 0;  // half the mean peak-to-peak over whole cycles (units of the input)
   double period_s = 0;   // s, mean time between upward crossings of the mean (0: none)

@@ -3,16 +3,19 @@
 namespace scout {
 
 std::vector<Event> flag_events(const std::vector<bool>& flags, long merge_ticks) {
-  std::vector<Event> out;
-  for (long i = 0; i < static_cast<long>(flags.size()); ++i) {
-    if (!flags[i]) continue;
-    if (!out.empty() && i - out.back().last <= merge_ticks + 1) {
-      out.back().last = i;
-    } else {
-      out.push_back({i, i});
-    }
+  EventStream events(merge_ticks);
+  for (bool f : flags) events.push(f);
+  return events.events();
+}
+
+void EventStream::push(bool flag) {
+  const long i = tick_++;
+  if (!flag) return;
+  if (!events_.empty() && i - events_.back().last <= merge_ticks_ + 1) {
+    events_.back().last = i;
+  } else {
+    events_.push_back({i, i});
   }
-  return out;
 }
 
 namespace {

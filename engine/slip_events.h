@@ -14,6 +14,20 @@ struct Event {
 
 std::vector<Event> flag_events(const std::vector<bool>& flags, long merge_ticks);
 
+// The same events built one tick at a time, without keeping the flags: memory grows
+// with the events, not with the ticks.
+class EventStream {
+ public:
+  explicit EventStream(long merge_ticks) : merge_ticks_(merge_ticks) {}
+  void push(bool flag);  // the next tick's flag
+  const std::vector<Event>& events() const { return events_; }
+
+ private:
+  long merge_ticks_;
+  long tick_ = 0;
+  std::vector<Event> events_;
+};
+
 struct DetectionScore {
   int true_events = 0;       // slips that happened
   int detections = 0;        // detection events

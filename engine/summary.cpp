@@ -7,7 +7,6 @@
 
 #include "engine/gait_metrics.h"
 #include "engine/json.h"
-#include "engine/slip_events.h"
 
 namespace scout {
 
@@ -20,18 +19,14 @@ constexpr double kDeg = 180.0 / M_PI;
 SummaryRecorder::SummaryRecorder(const Model& model) : model_(model), legs_(model.legs.size()) {}
 
 void SummaryRecorder::record(const State& s, const Command& cmd) {
-  ++ticks_;
-  t_.push_back(s.t_s);
-  x_.push_back(s.body.pos_m.x());
-  lateral_.push_back(s.body.pos_m.z());
-  pitch_.push_back(s.body.pitch_rad);
-  height_.push_back(s.body.pos_m.y());
-  speed_.push_back(s.body.forward_speed_mps);
+  if (ticks_++ == 0) first_x_m_ = s.body.pos_m.x();
   double desired = NAN;
   for (const auto& [name, value] : cmd.channels)
     if (name == "desired_speed_mps") desired = value;
   has_desired_ = has_desired_ || std::isfinite(desired);
-  desired_.push_back(desired);
+  window_.push({s.t_s, s.body.pos_m.x(), s.body.pos_m.z(), s.body.pitch_rad, s.body.pos_m.y(),
+                s.body.forward_speed_mps, desired});
+  bool first_leg_touchdown = false;
   for (size_t i = 0; i < legs_.size(); ++i) {
     const LegState& l = s.legs[i];
     LegTrack& tr = legs_[i];
@@ -42,12 +37,12 @@ void SummaryRecorder::record(const State& s, const Command& cmd) {
     }
     if (l.motor_clipped) ++tr.motor_ticks;
     if (l.motor_clipped && in_stance(l.sensor.phase)) ++tr.motor_stance_ticks;
-    tr.slipping.push_back(l.true_slip);
-    tr.by_rate.push_back(l.detect.by_hip_rate);
-    tr.by_accel.push_back(l.detect.by_acceleration);
+    tr.slipping.push(l.true_slip);
+    tr.by_rate.push(l.detect.by_hip_rate);
+    tr.by_accel.push(l.detect.by_acceleration);
     if (l.true_slip) tr.slip_distance_m += std::abs(l.toe_slip_mps) * dt_s_;
     if (l.detect.recovering) ++tr.recovery_ticks;
-    if (!in_stance(tr.last) && in_stance(l.sensor.phase)) tr.touchdown_s.push_back(s.t_s);
+    if (!in_stance(tr.last) && in_stance(l.sensor.phase) && i == 0) first_leg_touchdown = true;
     if (in_stance(tr.last) && !in_stance(l.sensor.phase)) {
       tr.stance_end_s.push_back(s.t_s);
       tr.stance_len_s.push_back(l.sensor.last_stance_s);
@@ -55,103 +50,116 @@ void SummaryRecorder::record(const State& s, const Command& cmd) {
     tr.last = l.sensor.phase;
     tr.touchdowns = l.sensor.touchdowns;
   }
+  track_cycle(s, first_leg_touchdown);
+}
+
+// A cycle's peak is the highest body point from its touchdown tick up to, not
+// including, the next one's.
+void SummaryRecorder::track_cycle(const State& s, bool touchdown) {
+  const double h = s.body.pos_m.y();
+  if (touchdown) {
+    cycles_.push_back({s.t_s, s.body.pos_m.x(), h});
+  } else if (!cycles_.empty()) {
+    cycles_.back().peak_height_m = std::max(cycles_.back().peak_height_m, h);
+  }
 }
 
 void SummaryRecorder::finish(Summary& out) const {
-  if (t_.empty()) return;
-  const double t_half = 0.5 * t_.back();
-  out.distance_m = x_.back() - x_.front();
-  out.mean_speed_mps = mean_rate(t_, x_, t_half);
-  {
-    const size_t i0 = std::lower_bound(t_.begin(), t_.end(), t_half) - t_.begin();
-    double path = 0;
-    for (size_t i = i0 + 1; i < t_.size(); ++i)
-      path += std::hypot(x_[i] - x_[i - 1], lateral_[i] - lateral_[i - 1]);
-    out.mean_path_speed_mps = t_.size() > i0 + 1 ? path / (t_.back() - t_[i0]) : 0;
-  }
-  const Oscillation p = oscillation(t_, pitch_, t_half);
+  if (window_.empty()) return;
+  const double t_from = steady_window_start_s(window_.samples().back().t_s);
+  out.distance_m = window_.samples().back().x_m - first_x_m_;
+  steady_figures(out);
+  cycle_figures(out, t_from);
+  out.has_desired_speed = has_desired_;
+  out.legs.clear();
+  for (size_t i = 0; i < legs_.size(); ++i) out.legs.push_back(leg_summary(i, t_from));
+}
+
+// Speed, pitch, height and speed error over the steady window.
+void SummaryRecorder::steady_figures(Summary& out) const {
+  const double t_end = window_.samples().back().t_s;
+  const double t_half = steady_window_start_s(t_end);
+  std::vector<double> t, x, pitch;
+  for (const Sample& w : window_.samples())
+    if (w.t_s >= t_half) {
+      t.push_back(w.t_s);
+      x.push_back(w.x_m);
+      pitch.push_back(w.pitch_rad);
+    }
+  const auto& all = window_.samples();
+  const size_t i0 = all.size() - t.size();
+  out.mean_speed_mps = mean_rate(t, x, t_half);
+  double path = 0, hsum = 0;
+  for (size_t i = i0 + 1; i < all.size(); ++i)
+    path += std::hypot(all[i].x_m - all[i - 1].x_m, all[i].lateral_m - all[i - 1].lateral_m);
+  out.mean_path_speed_mps = all.size() > i0 + 1 ? path / (t_end - all[i0].t_s) : 0;
+  const Oscillation p = oscillation(t, pitch, t_half);
   out.pitch_amplitude_deg = p.amplitude * kDeg;
   out.pitch_period_s = p.period_s;
   out.pitch_mean_deg = p.mean * kDeg;
   out.pitch_cycles = p.cycles;
-  const auto h0 = std::lower_bound(t_.begin(), t_.end(), t_half) - t_.begin();
-  double hsum = 0;
-  for (size_t i = h0; i < height_.size(); ++i) hsum += height_[i];
-  out.mean_height_m = height_.size() > static_cast<size_t>(h0) ? hsum / (height_.size() - h0) : 0;
-  cycle_peaks(out);
-  out.has_desired_speed = has_desired_;
-  if (has_desired_) {
-    double sum = 0, abs_sum = 0;
-    int n = 0;
-    for (size_t i = h0; i < t_.size(); ++i)
-      if (std::isfinite(desired_[i])) {
-        sum += desired_[i] - speed_[i];
-        abs_sum += std::abs(desired_[i] - speed_[i]);
-        ++n;
-      }
-    out.speed_error_mps = n ? sum / n : 0;
-    out.speed_abs_error_mps = n ? abs_sum / n : 0;
-  }
-  out.legs.clear();
-  for (size_t i = 0; i < legs_.size(); ++i) {
-    const LegTrack& tr = legs_[i];
-    LegSummary ls;
-    ls.name = model_.legs[i].name;
-    ls.touchdowns = tr.touchdowns;
-    ls.max_hip_rate_dps = tr.max_rate * kDeg;
-    ls.slip_clipped_fraction = tr.stance_ticks ? double(tr.slip_ticks) / tr.stance_ticks : 0;
-    ls.motor_clipped_fraction = ticks_ ? double(tr.motor_ticks) / ticks_ : 0;
-    ls.motor_clipped_stance_fraction =
-        tr.stance_ticks ? double(tr.motor_stance_ticks) / tr.stance_ticks : 0;
-    ls.stance_durations_s = tr.stance_len_s;
-    ls.slip_distance_m = tr.slip_distance_m;
-    ls.recovery_fraction = tr.stance_ticks ? double(tr.recovery_ticks) / tr.stance_ticks : 0;
-    const std::vector<Event> truth = flag_events(tr.slipping, 3);
-    ls.slip_events = static_cast<int>(truth.size());
-    const std::vector<bool>* flags[2] = {&tr.by_rate, &tr.by_accel};
-    for (int m = 0; m < 2; ++m) {
-      const DetectionScore sc = score_detections(truth, flag_events(*flags[m], 3), 20);
-      ls.detections[m] = sc.detections;
-      ls.true_detections[m] = sc.true_detections;
-      ls.found_events[m] = sc.found_events;
-      ls.precision[m] = sc.precision();
-      ls.recall[m] = sc.recall();
+  for (size_t i = i0; i < all.size(); ++i) hsum += all[i].height_m;
+  out.mean_height_m = all.size() > i0 ? hsum / (all.size() - i0) : 0;
+  if (!has_desired_) return;
+  double sum = 0, abs_sum = 0;
+  int n = 0;
+  for (size_t i = i0; i < all.size(); ++i)
+    if (std::isfinite(all[i].desired_mps)) {
+      sum += all[i].desired_mps - all[i].speed_mps;
+      abs_sum += std::abs(all[i].desired_mps - all[i].speed_mps);
+      ++n;
     }
-    double sum = 0;
-    int n = 0;
-    for (size_t k = 0; k < tr.stance_len_s.size(); ++k)
-      if (tr.stance_end_s[k] >= t_half) {
-        sum += tr.stance_len_s[k];
-        ++n;
-      }
-    ls.mean_stance_s = n ? sum / n : 0;
-    out.legs.push_back(ls);
-  }
+  out.speed_error_mps = n ? sum / n : 0;
+  out.speed_abs_error_mps = n ? abs_sum / n : 0;
 }
 
-// Apex of the body between successive touchdowns of the first leg (the front leg in
-// Scout II models): one value per gait cycle.
-void SummaryRecorder::cycle_peaks(Summary& out) const {
+LegSummary SummaryRecorder::leg_summary(size_t i, double t_from) const {
+  const LegTrack& tr = legs_[i];
+  LegSummary ls;
+  ls.name = model_.legs[i].name;
+  ls.touchdowns = tr.touchdowns;
+  ls.max_hip_rate_dps = tr.max_rate * kDeg;
+  ls.slip_clipped_fraction = tr.stance_ticks ? double(tr.slip_ticks) / tr.stance_ticks : 0;
+  ls.motor_clipped_fraction = ticks_ ? double(tr.motor_ticks) / ticks_ : 0;
+  ls.motor_clipped_stance_fraction =
+      tr.stance_ticks ? double(tr.motor_stance_ticks) / tr.stance_ticks : 0;
+  ls.stance_durations_s = tr.stance_len_s;
+  ls.slip_distance_m = tr.slip_distance_m;
+  ls.recovery_fraction = tr.stance_ticks ? double(tr.recovery_ticks) / tr.stance_ticks : 0;
+  const std::vector<Event>& truth = tr.slipping.events();
+  ls.slip_events = static_cast<int>(truth.size());
+  const EventStream* flags[2] = {&tr.by_rate, &tr.by_accel};
+  for (int m = 0; m < 2; ++m) {
+    const DetectionScore sc = score_detections(truth, flags[m]->events(), 20);
+    ls.detections[m] = sc.detections;
+    ls.true_detections[m] = sc.true_detections;
+    ls.found_events[m] = sc.found_events;
+    ls.precision[m] = sc.precision();
+    ls.recall[m] = sc.recall();
+  }
+  double sum = 0;
+  int n = 0;
+  for (size_t k = 0; k < tr.stance_len_s.size(); ++k)
+    if (tr.stance_end_s[k] >= t_from) {
+      sum += tr.stance_len_s[k];
+      ++n;
+    }
+  ls.mean_stance_s = n ? sum / n : 0;
+  return ls;
+}
+
+// The apex of every closed cycle, and the spread of the cycle speeds over the
+// steady window.
+void SummaryRecorder::cycle_figures(Summary& out, double t_from) const {
   out.cycle_peak_heights_m.clear();
   out.cycle_start_s.clear();
-  if (legs_.empty()) return;
-  const std::vector<double>& ends = legs_[0].touchdown_s;
-  for (size_t c = 0; c + 1 < ends.size(); ++c) {
-    const auto a = std::lower_bound(t_.begin(), t_.end(), ends[c]) - t_.begin();
-    const auto b = std::lower_bound(t_.begin(), t_.end(), ends[c + 1]) - t_.begin();
-    if (b <= a) continue;
-    out.cycle_start_s.push_back(ends[c]);
-    out.cycle_peak_heights_m.push_back(*std::max_element(height_.begin() + a, height_.begin() + b));
-  }
-  // Per-cycle mean speeds over the second half, and their spread.
   std::vector<double> speeds;
-  const double t_half = 0.5 * t_.back();
-  for (size_t c = 0; c + 1 < ends.size(); ++c) {
-    if (ends[c] < t_half) continue;
-    const auto a = std::lower_bound(t_.begin(), t_.end(), ends[c]) - t_.begin();
-    const auto b = std::lower_bound(t_.begin(), t_.end(), ends[c + 1]) - t_.begin();
-    if (b > a && b < static_cast<long>(t_.size()))
-      speeds.push_back((x_[b] - x_[a]) / (t_[b] - t_[a]));
+  for (size_t c = 0; c + 1 < cycles_.size(); ++c) {
+    out.cycle_start_s.push_back(cycles_[c].start_s);
+    out.cycle_peak_heights_m.push_back(cycles_[c].peak_height_m);
+    if (cycles_[c].start_s >= t_from)
+      speeds.push_back((cycles_[c + 1].start_x_m - cycles_[c].start_x_m) /
+                       (cycles_[c + 1].start_s - cycles_[c].start_s));
   }
   double mean = 0, var = 0;
   for (double v : speeds) mean += v;

@@ -6,9 +6,12 @@
 #include <vector>
 
 #include "engine/controller.h"
+#include "engine/gait_metrics.h"
 #include "engine/model.h"
 #include "engine/posture.h"
+#include "engine/slip_events.h"
 #include "engine/state.h"
+#include "engine/time_window.h"
 #include "engine/touchdown_metrics.h"
 #include "engine/turn_metrics.h"
 
@@ -77,7 +80,8 @@ struct Summary {
   std::vector<std::string> notes;  // warnings worth a user's attention
 };
 
-// Collects per-tick samples while the simulation runs.
+// Streams per-tick samples into what the summary needs: the last kSteadyWindowS of
+// the body's motion, and per event (touchdown, stance, slip) everything else.
 class SummaryRecorder {
  public:
   explicit SummaryRecorder(const Model& model);
@@ -87,22 +91,34 @@ class SummaryRecorder {
   void finish(Summary& out) const;
 
  private:
+  struct Sample {
+    double t_s, x_m, lateral_m, pitch_rad, height_m, speed_mps, desired_mps;
+  };
   struct LegTrack {
     int stance_ticks = 0, slip_ticks = 0, motor_ticks = 0, motor_stance_ticks = 0, touchdowns = 0;
     double max_rate = 0;
-    std::vector<double> stance_end_s, stance_len_s, touchdown_s;
-    std::vector<bool> slipping, by_rate, by_accel;
+    std::vector<double> stance_end_s, stance_len_s;
+    EventStream slipping{3}, by_rate{3}, by_accel{3};  // true slips and the two detectors
     double slip_distance_m = 0;
     int recovery_ticks = 0;
     LegPhase last = LegPhase::flight;
   };
-  void cycle_peaks(Summary& out) const;
+  // A gait cycle: from one touchdown of the first leg to the next.
+  struct Cycle {
+    double start_s, start_x_m, peak_height_m;
+  };
+  void track_cycle(const State& s, bool touchdown);
+  void steady_figures(Summary& out) const;
+  void cycle_figures(Summary& out, double t_from_s) const;
+  LegSummary leg_summary(size_t i, double t_from_s) const;
 
   const Model& model_;
   double dt_s_ = 0.001;
-  std::vector<double> t_, x_, lateral_, pitch_, height_, speed_, desired_;
+  TimeWindow<Sample> window_{kSteadyWindowS + 1.0};
+  double first_x_m_ = 0;
   bool has_desired_ = false;
   std::vector<LegTrack> legs_;
+  std::vector<Cycle> cycles_;  // every cycle begun; the last one is still open
   long ticks_ = 0;
 };
 

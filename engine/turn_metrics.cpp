@@ -15,18 +15,22 @@ constexpr double kDeg = 180.0 / M_PI;
 
 // Roll oscillation amplitude (half the mean peak-to-peak about the window's mean) of
 // samples with t0 <= t < t1.
-double amplitude_between(const std::vector<double>& t, const std::vector<double>& y, double t0,
-                         double t1) {
-  const auto a = std::lower_bound(t.begin(), t.end(), t0) - t.begin();
-  const auto b = std::lower_bound(t.begin(), t.end(), t1) - t.begin();
-  if (b - a < 3) return 0;
-  const std::vector<double> tw(t.begin() + a, t.begin() + b), yw(y.begin() + a, y.begin() + b);
+template <class Samples>
+double amplitude_between(const Samples& roll, double t0, double t1) {
+  std::vector<double> tw, yw;
+  for (const auto& r : roll)
+    if (r.t_s >= t0 && r.t_s < t1) {
+      tw.push_back(r.t_s);
+      yw.push_back(r.roll_deg);
+    }
+  if (tw.size() < 3) return 0;
   return oscillation(tw, yw, t0).amplitude;
 }
 
 }  // namespace
 
-TurnRecorder::TurnRecorder(const Model& model) : planar_(model.planar) {}
+TurnRecorder::TurnRecorder(const Model& model)
+    : planar_(model.planar), steady_(kSteadyWindowS + 1.0), recent_(1.1) {}
 
 void TurnRecorder::record(const State& s, const Command& cmd) {
   if (planar_) return;
@@ -40,45 +44,64 @@ void TurnRecorder::record(const State& s, const Command& cmd) {
     if (name == "turning") turning = v != 0;
   int touchdowns = 0;
   for (const LegState& l : s.legs) touchdowns += l.sensor.touchdowns;
-  t_.push_back(s.t_s);
-  heading_.push_back(unwrapped_ * kDeg);
-  roll_.push_back(s.body.roll_rad * kDeg);
-  strides_.push_back(s.legs.empty() ? 0.0 : double(touchdowns) / s.legs.size());
-  x_.push_back(s.body.pos_m.x());
-  lateral_.push_back(-s.body.pos_m.z());  // engine z points right
-  turning_.push_back(turning);
+  const Mark now{s.t_s, unwrapped_ * kDeg,
+                 s.legs.empty() ? 0.0 : double(touchdowns) / s.legs.size()};
+  const Roll roll{s.t_s, s.body.roll_rad * kDeg};
+  last_heading_deg_ = now.heading_deg;
+  last_lateral_m_ = -s.body.pos_m.z();  // engine z points right
+  if (ticks_++ == 0) {
+    first_heading_deg_ = last_heading_deg_;
+    first_lateral_m_ = last_lateral_m_;
+  }
+  max_abs_roll_deg_ = std::max(max_abs_roll_deg_, std::abs(roll.roll_deg));
+  steady_.push(roll);
+  track_turn(now, turning, roll);
+}
+
+// The turn runs from the first tick logged `turning` to the first tick after it (or
+// the run's last tick); the 90-degree mark may come after the turn ends.
+void TurnRecorder::track_turn(const Mark& now, bool turning, const Roll& roll) {
+  if (turn_ == Turn::before) {
+    recent_.push(roll);
+    if (!turning) return;
+    turn_ = Turn::during;
+    start_ = end_ = now;
+    turn_roll_.assign(recent_.samples().begin(), recent_.samples().end());
+  } else if (turn_ == Turn::during) {
+    turn_roll_.push_back(roll);
+    end_ = now;
+    if (!turning) turn_ = Turn::after;
+  }
+  if (!reached_90_ && std::abs(now.heading_deg - start_.heading_deg) >= 90.0) {
+    reached_90_ = true;
+    at_90_ = now;
+  }
 }
 
 void TurnRecorder::finish(TurnSummary& out) const {
   out = TurnSummary{};
-  if (planar_ || t_.empty()) return;
+  if (planar_ || ticks_ == 0) return;
   out.measured = true;
-  out.heading_change_deg = heading_.back() - heading_.front();
-  out.lateral_drift_m = lateral_.back() - lateral_.front();
-  for (double r : roll_) out.max_abs_roll_deg = std::max(out.max_abs_roll_deg, std::abs(r));
-  out.roll_amplitude_deg = amplitude_between(t_, roll_, 0.5 * t_.back(), t_.back() + 1);
-
-  const auto first = std::find(turning_.begin(), turning_.end(), true);
-  if (first == turning_.end()) return;
-  const size_t i0 = first - turning_.begin();
-  size_t i1 = i0;  // the first tick after the turn, or the last tick of the run
-  while (i1 + 1 < turning_.size() && turning_[i1]) ++i1;
+  out.heading_change_deg = last_heading_deg_ - first_heading_deg_;
+  out.lateral_drift_m = last_lateral_m_ - first_lateral_m_;
+  out.max_abs_roll_deg = max_abs_roll_deg_;
+  const double t_end = steady_.samples().back().t_s;
+  out.roll_amplitude_deg =
+      amplitude_between(steady_.samples(), steady_window_start_s(t_end), t_end + 1);
+  if (turn_ == Turn::before) return;
   out.turned = true;
-  out.start_s = t_[i0];
-  out.end_s = t_[i1];
-  out.strides = strides_[i1] - strides_[i0];
-  out.turn_heading_deg = heading_[i1] - heading_[i0];
-  for (size_t i = i0; i < t_.size(); ++i) {
-    if (std::abs(heading_[i] - heading_[i0]) >= 90.0) {
-      out.to_90_s = t_[i] - t_[i0];
-      out.strides_to_90 = strides_[i] - strides_[i0];
-      break;
-    }
+  out.start_s = start_.t_s;
+  out.end_s = end_.t_s;
+  out.strides = end_.strides - start_.strides;
+  out.turn_heading_deg = end_.heading_deg - start_.heading_deg;
+  if (reached_90_) {
+    out.to_90_s = at_90_.t_s - start_.t_s;
+    out.strides_to_90 = at_90_.strides - start_.strides;
   }
   const double mid = 0.5 * (out.start_s + out.end_s);
-  out.roll_before_deg = amplitude_between(t_, roll_, out.start_s - 1.0, out.start_s);
-  out.roll_first_half_deg = amplitude_between(t_, roll_, out.start_s, mid);
-  out.roll_second_half_deg = amplitude_between(t_, roll_, mid, out.end_s);
+  out.roll_before_deg = amplitude_between(turn_roll_, out.start_s - 1.0, out.start_s);
+  out.roll_first_half_deg = amplitude_between(turn_roll_, out.start_s, mid);
+  out.roll_second_half_deg = amplitude_between(turn_roll_, mid, out.end_s);
 }
 
 std::string turn_json(const TurnSummary& s) {

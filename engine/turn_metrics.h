@@ -10,6 +10,7 @@
 #include "engine/controller.h"
 #include "engine/model.h"
 #include "engine/state.h"
+#include "engine/time_window.h"
 
 namespace scout {
 
@@ -31,7 +32,8 @@ struct TurnSummary {
   double roll_second_half_deg = 0;  // deg, over its second half
 };
 
-// Collects heading, roll and strides every tick.
+// Follows heading, roll and strides every tick, keeping only what the summary needs:
+// the roll over the steady window and over the first turn (memory flat otherwise).
 class TurnRecorder {
  public:
   explicit TurnRecorder(const Model& model);
@@ -39,10 +41,27 @@ class TurnRecorder {
   void finish(TurnSummary& out) const;
 
  private:
+  struct Roll {
+    double t_s, roll_deg;
+  };
+  struct Mark {  // heading and strides at one tick
+    double t_s = 0, heading_deg = 0, strides = 0;
+  };
+  enum class Turn { before, during, after };
+  void track_turn(const Mark& now, bool turning, const Roll& roll);
+
   bool planar_;
-  std::vector<double> t_, heading_, roll_, strides_, x_, lateral_;
-  std::vector<bool> turning_;
+  long ticks_ = 0;
   double last_yaw_ = 0, unwrapped_ = 0;
+  double first_heading_deg_ = 0, first_lateral_m_ = 0;
+  double last_heading_deg_ = 0, last_lateral_m_ = 0;
+  double max_abs_roll_deg_ = 0;
+  TimeWindow<Roll> steady_;  // for the roll amplitude over the steady window
+  TimeWindow<Roll> recent_;  // the last second: the roll before the turn
+  Turn turn_ = Turn::before;
+  Mark start_, end_, at_90_;
+  bool reached_90_ = false;
+  std::vector<Roll> turn_roll_;  // from a second before the turn to its end
 };
 
 // `  "heading": {...},\n` for summary.json (empty for planar runs), and a sentence
