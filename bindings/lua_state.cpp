@@ -87,10 +87,18 @@ int call_wrapped(lua_State* L) {
   return lua_gettop(L);
 }
 
-// A Lua pattern with k repetitions ('*', '+', '-', '?') can backtrack through about
-// C(n + k, k) ways on a subject of n characters, all inside one C call where the
-// instruction budget never looks. Refuse a match whose worst case passes 1e8 steps.
+// What one library call may cost inside C, where the instruction budget never looks
+// (about 0.1-0.5 s at the worst rates measured): beyond it, a run could not stop on
+// its budget or within a second of Ctrl-C.
+constexpr double kMaxLibrarySteps = 5e7;
+
+// Steps a match of a pattern of m characters with k repetitions ('*', '+', '-', '?')
+// can take on a subject of n characters: the matcher tries every start, and from each
+// about C(n + k, k) ways to split the subject among the repetitions, each compared over
+// the pattern: in all about (m + 1) C(n + k + 1, k + 1). A plain search is the k = 0
+// case (m + 1)(n + 1).
 double pattern_worst_case(const char* p, size_t subject_len) {
+  const size_t m = std::strlen(p);
   int repeats = 0;
   for (; *p; ++p) {
     if (*p == '%' && p[1]) {
@@ -103,22 +111,55 @@ double pattern_worst_case(const char* p, size_t subject_len) {
       ++repeats;
     }
   }
-  double ways = 1;
-  for (int i = 1; i <= repeats && ways < 1e30; ++i) ways *= double(subject_len + i) / i;
-  return repeats >= 2 ? ways : 0;
+  double ways = double(m + 1);
+  for (int i = 1; i <= repeats + 1 && ways < 1e30; ++i) ways *= double(subject_len + i) / i;
+  return ways;
 }
 
 int guarded_match(lua_State* L) {
   const bool is_find = lua_toboolean(L, lua_upvalueindex(2));
-  if (lua_type(L, 2) == LUA_TSTRING && !(is_find && lua_toboolean(L, 4))) {
+  if (lua_type(L, 2) == LUA_TSTRING) {
     size_t n = 0;
     lua_tolstring(L, 1, &n);  // (a number subject is converted in place, as string.* does)
-    if (pattern_worst_case(lua_tostring(L, 2), n) > 1e8)
-      return luaL_error(L,
-                        "pattern '%s' could backtrack for hours on a %d-character string "
-                        "(the sandbox refuses patterns with many repetitions on long strings)",
-                        lua_tostring(L, 2), static_cast<int>(n));
+    const char* pattern = lua_tostring(L, 2);
+    const bool plain = is_find && lua_toboolean(L, 4);
+    const double steps =
+        plain ? double(std::strlen(pattern) + 1) * double(n + 1) : pattern_worst_case(pattern, n);
+    if (steps > kMaxLibrarySteps) {
+      char msg[256];  // (lua_pushfstring has no precision formats)
+      std::snprintf(msg, sizeof msg,
+                    "pattern '%.40s' could run for hours on a %zu-character string (about "
+                    "%.1e steps in one C call, where the instruction budget never looks; the "
+                    "sandbox allows %.0e)",
+                    pattern, n, steps, kMaxLibrarySteps);
+      return luaL_error(L, "%s", msg);
+    }
   }
+  return call_wrapped(L);
+}
+
+// table.sort and table.move loop inside C over as many elements as they are told.
+int guarded_sort(lua_State* L) {
+  luaL_checktype(L, 1, LUA_TTABLE);
+  const lua_Integer n = luaL_len(L, 1);
+  constexpr lua_Integer kMaxSort = 200'000;  // n log n compares: about kMaxLibrarySteps
+  if (n > kMaxSort)
+    return luaL_error(L,
+                      "table.sort: %I elements is more than one call may sort in the "
+                      "sandbox (%I): it would run inside C, where the instruction budget "
+                      "never looks",
+                      n, kMaxSort);
+  return call_wrapped(L);
+}
+
+int guarded_move(lua_State* L) {
+  const lua_Integer f = luaL_checkinteger(L, 2), e = luaL_checkinteger(L, 3);
+  const bool overflows = f <= 0 && e >= LUA_MAXINTEGER + f;  // table.move refuses it itself
+  if (e >= f && !overflows && e - f >= static_cast<lua_Integer>(kMaxLibrarySteps))
+    return luaL_error(L,
+                      "table.move: %I elements is more than one call may move in the "
+                      "sandbox (%I)",
+                      e - f + 1, static_cast<lua_Integer>(kMaxLibrarySteps));
   return call_wrapped(L);
 }
 
@@ -158,6 +199,12 @@ void State::open_safe_libs() {
     lua_setfield(L_, -2, name);
   }
   luaL_requiref(L_, LUA_TABLIBNAME, luaopen_table, 1);
+  lua_getfield(L_, -1, "sort");
+  lua_pushcclosure(L_, guarded_sort, 1);
+  lua_setfield(L_, -2, "sort");
+  lua_getfield(L_, -1, "move");
+  lua_pushcclosure(L_, guarded_move, 1);
+  lua_setfield(L_, -2, "move");
   luaL_requiref(L_, LUA_UTF8LIBNAME, luaopen_utf8, 1);
   lua_pop(L_, 4);
   // Strings share one metatable (its __index is the string library): a script may not

@@ -131,9 +131,24 @@ TEST_F(LuaControllerTest, APatternThatWouldBacktrackForHoursIsRefused) {
   // string.find(("a"):rep(30), ("a*"):rep(30) .. "b") runs inside one C call, where the
   // instruction budget never looks; ordinary patterns still work.
   const std::string e = error_of("backtrack");
-  EXPECT_NE(e.find("could backtrack for hours on a 30-character string"), std::string::npos) << e;
+  EXPECT_NE(e.find("could run for hours on a 30-character string"), std::string::npos) << e;
   EXPECT_NE(e.find("escape.lua:17:"), std::string::npos) << e;
+  // One repetition is quadratic from every start (5e9 steps here), and a plain search
+  // of an m-character needle is m times the subject: both were let through before.
+  EXPECT_NE(error_of("backtrack_one").find("on a 100000-character string"), std::string::npos);
+  EXPECT_NE(error_of("plain_long").find("on a 1000000-character string"), std::string::npos);
   EXPECT_EQ(error_of("fine_patterns"), "");
+}
+
+TEST_F(LuaControllerTest, SortsAndMovesThatWouldRunLongInsideCAreRefused) {
+  // table.sort of numbers and table.move run in C without a Lua instruction: a 4e6
+  // element sort took 2 s, and the move below would loop 1e12 times.
+  const std::string sort = error_of("big_sort");
+  EXPECT_NE(sort.find("table.sort: 300000 elements"), std::string::npos) << sort;
+  EXPECT_NE(sort.find("escape.lua:34:"), std::string::npos) << sort;
+  EXPECT_NE(error_of("long_move").find("table.move: 1000000000000 elements"), std::string::npos)
+      << error_of("long_move");
+  EXPECT_EQ(error_of("fine_tables"), "");
 }
 
 TEST_F(LuaControllerTest, FinalizersAreRefused) {

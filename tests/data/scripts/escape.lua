@@ -26,5 +26,19 @@ function C.control(robot, cmd, p)
   if p.what == "cmd_metatable" then setmetatable(cmd.front, {}) end
   if p.what == "string_metatable" then getmetatable("").__index = {} end
   if p.what == "view_metatable" then assert(getmetatable(robot.legs.front) == "read-only", "visible") end
+  if p.what == "backtrack_one" then string.find(("a"):rep(100000), "a*b") end
+  if p.what == "plain_long" then string.find(("a"):rep(1000000), ("a"):rep(1000) .. "b", 1, true) end
+  if p.what == "big_sort" then
+    local t = {}
+    for i = 1, 300000 do t[i] = i end
+    table.sort(t)
+  end
+  if p.what == "long_move" then table.move({}, 1, 1e12, 2) end
+  if p.what == "fine_tables" then
+    local t = { 3, 1, 2 }
+    table.sort(t)
+    assert(t[1] == 1 and t[3] == 3)
+    assert(#table.move({ 1, 2, 3 }, 1, 3, 2) == 4)
+  end
 end
 return C
