@@ -217,6 +217,7 @@ int cmd_run(const Options& o) {
   std::unique_ptr<render::FrameRecorder> frames;
   render::FrameOptions fo;
   if (wants_frames(o)) fo = frame_options(o, out_dir + "/frames");
+  fo.stop_requested = &g_stop_requested;
   Loaded l = load(o);
   if (wants_frames(o)) {
     if (!o.video_file.empty()) {
@@ -258,7 +259,13 @@ int cmd_run(const Options& o) {
       std::cout << frames->frames_written() << " frames (" << fo.width << "x" << fo.height << ", "
                 << fo.fps << " per simulated second) in " << fo.dir << "\n";
     if (!o.video_file.empty()) {
-      render::assemble_video(fo.dir, fo.fps, o.video_file);
+      if (!render::assemble_video(fo.dir, fo.fps, o.video_file, &g_stop_requested)) {
+        std::fprintf(stderr,
+                     "scoutsim: interrupted while assembling %s: no video written; the run's "
+                     "outputs and %d frames are in %s\n",
+                     o.video_file.c_str(), frames->frames_written(), fo.dir.c_str());
+        StopOnSignal::end_by_signal();
+      }
       if (!o.quiet) std::cout << "video: " << o.video_file << "\n";
     }
   }

@@ -63,11 +63,11 @@ bool parse_size(const std::string& text, int& width, int& height, std::string& e
     if (s.empty() || s.size() > 5 || s.find_first_not_of("0123456789") != std::string::npos)
       return false;
     out = std::atoi(s.c_str());
-    return out >= 16 && out <= 8192;
+    return out >= 16 && out <= 4096;  // a 8192 x 8192 frame took 10 s here
   };
   if (x == std::string::npos || !number(text.substr(0, x), width) ||
       !number(text.substr(x + 1), height)) {
-    error = "--size needs WIDTHxHEIGHT in pixels, each 16 to 8192 (got '" + text + "')";
+    error = "--size needs WIDTHxHEIGHT in pixels, each 16 to 4096 (got '" + text + "')";
     return false;
   }
   return true;
@@ -92,8 +92,8 @@ struct FrameRecorder::Impl {
 FrameRecorder::FrameRecorder(const FrameOptions& options) {
   if (!(options.fps > 0 && options.fps <= 1000))
     throw Error("--fps must be above 0 and at most 1000 (one frame per control tick)");
-  if (options.width < 16 || options.height < 16 || options.width > 8192 || options.height > 8192)
-    throw Error("--size must be 16 to 8192 pixels each way");
+  if (options.width < 16 || options.height < 16 || options.width > 4096 || options.height > 4096)
+    throw Error("--size must be 16 to 4096 pixels each way");
   if (options.png_level < 0 || options.png_level > 9) throw Error("PNG level must be 0..9");
   prepare_dir(options.dir, options.overwrite);
   impl_ = std::make_unique<Impl>(options);
@@ -125,10 +125,13 @@ void FrameRecorder::on_tick(const Simulator& sim) {
   Impl& p = *impl_;
   // Frame k is due at k / fps; the tolerance absorbs the rounding of t_s.
   if (sim.state().t_s * p.options.fps + 1e-6 < p.frames) return;
+  const std::atomic<bool>* stop = p.options.stop_requested;
+  if (stop && stop->load()) return;
   const Clock::time_point t0 = Clock::now();
   render(sim, p.image);
   const Clock::time_point t1 = Clock::now();
-  encode_png(p.image, PngSettings{p.options.png_level}, p.png);
+  if (stop && stop->load()) return;
+  if (!encode_png(p.image, PngSettings{p.options.png_level, stop}, p.png)) return;
   const Clock::time_point t2 = Clock::now();
   write_file(frame_path(p.frames), p.png);
   p.timing.render_s += std::chrono::duration<double>(t1 - t0).count();

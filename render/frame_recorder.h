@@ -3,6 +3,7 @@
 // It only reads the simulator, so a run's log is the same with or without frames.
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <string>
 
@@ -20,9 +21,12 @@ struct FrameOptions {
   CameraMode camera = CameraMode::follow;
   bool overlay = true;  // time, speed and pitch in a corner, distance labels
   int png_level = 1;    // zlib level 0..9
+  // When set and true, a frame due is not drawn and one being drawn is dropped: a
+  // 4096 x 4096 frame takes about a second, and a stop request must not wait for it.
+  const std::atomic<bool>* stop_requested = nullptr;
 };
 
-// Parses "WxH" (each 16..8192); false with a message in `error`.
+// Parses "WxH" (each 16..4096); false with a message in `error`.
 bool parse_size(const std::string& text, int& width, int& height, std::string& error);
 
 // Where the wall time of the frames went, s.

@@ -34,8 +34,9 @@ void append_bytes(png_structp png, png_bytep data, png_size_t n) {
 
 void no_flush(png_structp) {}
 
-bool encode_rows(const Image& image, int level, std::vector<unsigned char>* out,
-                 PngErrorSink* sink) {
+// False on an error (message in `sink`) or when abandoned (`*abandoned` set).
+bool encode_rows(const Image& image, const PngSettings& settings, std::vector<unsigned char>* out,
+                 PngErrorSink* sink, bool* abandoned) {
   png_structp png =
       png_create_write_struct(PNG_LIBPNG_VER_STRING, sink, on_png_error, on_png_warning);
   if (!png) return false;
@@ -47,14 +48,20 @@ bool encode_rows(const Image& image, int level, std::vector<unsigned char>* out,
   png_set_write_fn(png, out, append_bytes, no_flush);
   png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, level);
+  png_set_compression_level(png, settings.zlib_level);
   // No row filter: on these pictures (flat areas, smooth gradients) filtering saves
   // 2 % of the bytes for 15-70 % more time; libpng's adaptive choice is slower still.
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
   png_write_info(png, info);
   const size_t stride = static_cast<size_t>(image.width) * 3;
-  for (int y = 0; y < image.height; ++y)
+  for (int y = 0; y < image.height; ++y) {
+    if (y % 64 == 0 && settings.abandon && settings.abandon->load()) {
+      *abandoned = true;
+      png_destroy_write_struct(&png, &info);
+      return false;
+    }
     png_write_row(png, const_cast<png_bytep>(image.rgb.data() + y * stride));
+  }
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   return true;
@@ -91,11 +98,13 @@ bool decode_rows(std::FILE* file, Image* image, PngErrorSink* sink) {
 
 }  // namespace
 
-void encode_png(const Image& image, const PngSettings& settings, std::vector<unsigned char>& out) {
+bool encode_png(const Image& image, const PngSettings& settings, std::vector<unsigned char>& out) {
   out.clear();
   PngErrorSink sink;
-  if (!encode_rows(image, settings.zlib_level, &out, &sink))
-    throw Error(std::string("PNG encoding failed: ") + sink.message);
+  bool abandoned = false;
+  if (encode_rows(image, settings, &out, &sink, &abandoned)) return true;
+  if (abandoned) return false;
+  throw Error(std::string("PNG encoding failed: ") + sink.message);
 }
 
 void write_file(const std::string& path, const std::vector<unsigned char>& bytes) {

@@ -18,7 +18,8 @@ void require_ffmpeg() {
         "(apt-get install ffmpeg) or use --frames alone");
 }
 
-void assemble_video(const std::string& frames_dir, double fps, const std::string& file) {
+bool assemble_video(const std::string& frames_dir, double fps, const std::string& file,
+                    const std::atomic<bool>* stop) {
   require_ffmpeg();
   char rate[32];
   std::snprintf(rate, sizeof rate, "%.6g", fps);
@@ -33,8 +34,13 @@ void assemble_video(const std::string& frames_dir, double fps, const std::string
   const int status =
       run_program({find_program("ffmpeg"), "-nostdin", "-y", "-loglevel", "error", "-framerate",
                    rate, "-i", pattern, "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt",
-                   "yuv420p", "file:" + partial.string()});
+                   "yuv420p", "file:" + partial.string()},
+                  stop);
   std::error_code ec;
+  if (status == kProgramStopped || (stop && stop->load())) {
+    fs::remove(partial, ec);
+    return false;
+  }
   if (status != 0) {
     fs::remove(partial, ec);
     throw Error("--video: ffmpeg failed (status " + std::to_string(status) + ") to make " + file +
@@ -42,6 +48,7 @@ void assemble_video(const std::string& frames_dir, double fps, const std::string
   }
   fs::rename(partial, target, ec);
   if (ec) throw Error("--video: cannot write " + file + ": " + ec.message());
+  return true;
 }
 
 }  // namespace scout::render

@@ -60,8 +60,9 @@ TEST(Cli, ASecondRunIntoABusyFolderIsRefused) {
   // The first run takes about two seconds of wall time; the second starts while it runs.
   const CliResult r =
       test::shell(bin + " run examples/bound_open_loop.lua --duration 200 --quiet --out " + dir +
-                  " & sleep 0.5; " + bin + " run examples/bound_open_loop.lua --duration 1 --out " +
-                  dir + "; echo second=$?; wait; echo first=$?");
+                  " & " + test::wait_for_file(dir + "/log.csv.partial") + bin +
+                  " run examples/bound_open_loop.lua --duration 1 --out " + dir +
+                  "; echo second=$?; wait; echo first=$?");
   EXPECT_TRUE(has(r, "another scoutsim run is writing to " + dir)) << r.out;
   EXPECT_TRUE(has(r, "second=3")) << r.out;
   EXPECT_TRUE(has(r, "first=0")) << r.out;
@@ -83,6 +84,26 @@ TEST(Cli, AFailedRunLeavesThePreviousOutputsWhole) {
   EXPECT_TRUE(old_log == test::read_file(dir + "/log.csv"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/log.csv.partial"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/summary.json.partial"));
+}
+
+TEST(Cli, ASignalStopsARunKeepsItsOutputsAndEndsByThatSignal) {
+  const std::string dir = test::temp_dir("cli_signal"), bin = SCOUTSIM_BIN;
+  for (const char* sig : {"INT", "TERM"}) {
+    const std::string out = dir + "/" + sig;
+    // A 1000 s run takes some 10 s of wall time: the signal comes once it has begun to
+    // log, long before its end.
+    const CliResult r =
+        test::shell(bin + " run examples/bound_open_loop.lua --duration 1000 --out " + out +
+                    " & pid=$!; " + test::wait_for_file(out + "/log.csv.partial") + "kill -" + sig +
+                    " $pid; wait $pid; echo \"exit $?\"");
+    EXPECT_TRUE(has(r, std::string("exit ") + (sig[0] == 'I' ? "130" : "143"))) << r.out;
+    EXPECT_TRUE(has(r, "scoutsim: interrupted at t = ")) << r.out;
+    const std::string summary = test::read_file(out + "/summary.json");
+    EXPECT_NE(summary.find("\"interrupted\": true"), std::string::npos) << sig;
+    const test::Csv log = test::read_csv(out + "/log.csv");
+    ASSERT_GT(log.rows.size(), 10u) << sig;
+    EXPECT_LT(log.rows.back()[0], 999.0) << sig;
+  }
 }
 
 TEST(Cli, RunWritesLogSummaryAndAParagraph) {

@@ -535,6 +535,27 @@ TEST(RenderCli, VideoWhenFfmpegIsInstalled) {
   EXPECT_GT(std::filesystem::file_size(dir + "/run.mp4"), 1000u);  // in the new --out folder
 }
 
+TEST(RenderCli, ASignalWhileFfmpegRunsEndsItAndLeavesNoVideo) {
+  if (find_program("ffmpeg").empty()) GTEST_SKIP() << "ffmpeg is not installed";
+  const std::string dir = test::temp_dir("cli_video_stop"), bin = SCOUTSIM_BIN;
+  // 300 frames: ffmpeg runs for a second or more; the signal goes to scoutsim alone,
+  // as soon as ffmpeg has opened the partial video. (Before, scoutsim waited for ffmpeg
+  // to finish and then reported the video as made, exit 0.)
+  const CliResult r =
+      test::shell(bin + " " + kBound + "--duration 3 --fps 100 --out " + dir + " --video " + dir +
+                  "/run.mp4 & pid=$!; for i in $(seq 3000); do [ -e " + dir +
+                  "/.run.partial.mp4 ] && break; sleep 0.01; done; kill -TERM $pid; wait $pid; "
+                  "echo \"exit $?\"; sleep 0.6; pgrep -a -x ffmpeg | grep -F " +
+                  dir + " || echo no-ffmpeg-left");
+  EXPECT_TRUE(has(r, "exit 143")) << r.out;
+  EXPECT_TRUE(has(r, "interrupted while assembling")) << r.out;
+  EXPECT_TRUE(has(r, "no-ffmpeg-left")) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/run.mp4"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/.run.partial.mp4"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/summary.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/frames/frame_00299.png"));
+}
+
 TEST(RenderCli, AVideoNameIsNeverReadAsAnFfmpegOption) {
   if (find_program("ffmpeg").empty()) GTEST_SKIP() << "ffmpeg is not installed";
   const std::string dir = test::temp_dir("cli_video_name");

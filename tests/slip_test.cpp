@@ -4,6 +4,9 @@
 
 #include <cmath>
 
+#include "bindings/model_loader.h"
+#include "engine/simulator.h"
+
 namespace scout {
 namespace {
 
@@ -118,6 +121,77 @@ TEST(Slip, SteepLegCannotSlipBackward) {
   EXPECT_TRUE(std::isinf(b.lo_nm) && b.lo_nm < 0);
   EXPECT_NEAR(b.hi_nm, -99.787, kTolNm);
   EXPECT_GT(cone_margin_n(in, -1000.0), 0.0);
+}
+
+// ---- against the contact itself -------------------------------------------------------
+
+// Holds the front hip at 0 and, from 1 s on, ramps the back hip torque down at
+// 5 N m/s (the push that drives the body forward and the toe backward).
+class RampBack : public Controller {
+ public:
+  void start(const Model&, const State&) override {}
+  void set_param(const std::string&, const ParamValue&) override {}
+  void tick(const State& s, Command& cmd) override {
+    cmd.torque_nm.assign(2, 0.0);
+    cmd.torque_nm[0] = -300 * s.legs[0].hip_angle_rad - 10 * s.legs[0].hip_rate_radps;
+    cmd.torque_nm[1] = s.t_s < 1.0 ? 0.0 : -5.0 * (s.t_s - 1.0);  // N m
+  }
+};
+
+struct RampRun {
+  double slip_onset_nm = 0;       // N m, applied back torque when the toe began to slide
+  double bound_at_onset_nm = 0;   // N m, the friction-cone bound then (safety 1)
+  double fastest_inside_mps = 0;  // m/s, fastest toe sliding while |torque| < 0.95 |bound|
+  double fastest_toe_mps = 0;     // m/s, over the whole ramp
+};
+
+// The planar Scout II standing on springs without pretension (so the legs compress
+// under the body's weight and their sensors read stance), friction 0.45.
+RampRun ramp_back_torque(bool slip_prevention) {
+  Model model = load_model(std::string(SCOUT_SOURCE_DIR) + "/models/scout2_planar.lua", "planar");
+  for (LegModel& leg : model.legs) leg.spring.pretension_n = 0;
+  SimConfig config;
+  config.native.motor_model = false;
+  config.native.slip_prevention = slip_prevention;
+  config.native.slip_safety = 1.0;
+  Simulator sim(model, config);
+  RampBack ramp;
+  Command cmd;
+  RampRun r;
+  while (sim.state().t_s < 5.0) {
+    sim.tick(ramp, cmd);
+    const LegState& back = sim.last_tick().legs[1];
+    if (sim.state().t_s < 1.0) continue;
+    if (r.slip_onset_nm != 0) break;  // once sliding, the robot falls: the ramp is over
+    EXPECT_TRUE(in_stance(back.sensor.phase)) << "t = " << sim.state().t_s;
+    const double sliding = std::abs(back.toe_slip_mps);
+    r.fastest_toe_mps = std::max(r.fastest_toe_mps, sliding);
+    if (std::abs(back.applied_nm) < 0.95 * std::abs(back.slip_bounds.lo_nm))
+      r.fastest_inside_mps = std::max(r.fastest_inside_mps, sliding);
+    if (r.slip_onset_nm == 0 && sliding > 0.001) {
+      r.slip_onset_nm = back.applied_nm;
+      r.bound_at_onset_nm = back.slip_bounds.lo_nm;
+    }
+  }
+  return r;
+}
+
+TEST(SlipPrevention, ATorqueJustInsideTheBoundHoldsTheToeAndOneJustOutsideSlides) {
+  // The bound comes from eqs. 2-19/2-25 on the sensed leg state; the sliding from the
+  // ODE contact with mu = 0.45. They must agree: the toe holds while the torque is
+  // inside the bound and begins to slide once it has passed it, by a few per cent.
+  // Measured: the toe creeps at 0.5 mm/s inside and slides from 4.5 % beyond the
+  // bound (-13.11 vs -12.54 N m): the massless-leg bound leaves out the lower leg's
+  // weight on the toe (2 %), and the soft contact lets sliding build up over a few ms.
+  const RampRun off = ramp_back_torque(false);
+  ASSERT_LT(off.slip_onset_nm, 0) << "the toe never slid";
+  EXPECT_LT(off.fastest_inside_mps, 0.002);
+  EXPECT_LT(off.slip_onset_nm, off.bound_at_onset_nm);         // outside the bound
+  EXPECT_GT(off.slip_onset_nm, 1.05 * off.bound_at_onset_nm);  // but just outside
+  // With slip prevention on, the same ramp is held at the bound and the toe stays put.
+  const RampRun on = ramp_back_torque(true);
+  EXPECT_EQ(on.slip_onset_nm, 0);
+  EXPECT_LT(on.fastest_toe_mps, 0.002);
 }
 
 }  // namespace

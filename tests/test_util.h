@@ -33,6 +33,13 @@ inline std::string read_file(const std::string& path) {
   return ss.str();
 }
 
+// A shell fragment that waits (up to 10 s) until `path` exists and is not empty:
+// a started run's first output, so that what follows meets the run under way
+// however loaded the machine.
+inline std::string wait_for_file(const std::string& path) {
+  return "for i in $(seq 1000); do [ -s " + path + " ] && break; sleep 0.01; done; ";
+}
+
 inline void write_file(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
