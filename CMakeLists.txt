@@ -42,6 +42,7 @@ add_library(scoutsim_engine STATIC
   engine/runner.cpp
   engine/leg_pair.cpp engine/turn_metrics.cpp engine/posture.cpp
   engine/gait_failure.cpp engine/touchdown_metrics.cpp engine/json.cpp engine/output_dir.cpp
+  engine/model_json.cpp
 )
 
 target_include_directories(scoutsim_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -64,7 +65,7 @@ target_compile_definitions(scoutsim_bindings PRIVATE SCOUTSIM_DATA_DIR="${SCOUTS
 add_subdirectory(render)
 
 # ---- command line -----------------------------------------------------------------
-add_executable(scoutsim app/main.cpp app/cli.cpp app/usage.cpp)
+add_executable(scoutsim app/main.cpp app/cli.cpp app/usage.cpp app/view_command.cpp)
 target_link_libraries(scoutsim PRIVATE scoutsim_bindings scoutsim_render)
 
 # ---- tests ------------------------------------------------------------------------

@@ -13,6 +13,7 @@
 #include <iostream>
 
 #include "app/usage.h"
+#include "app/view_command.h"
 #include "bindings/lua_controller.h"
 #include "bindings/model_loader.h"
 #include "bindings/scenario_loader.h"
@@ -49,6 +50,7 @@ struct Options {
   // Frames: the flags as given, checked by frame_options().
   std::string frames_dir, video_file, fps, size, camera;
   bool no_overlay = false, overwrite = false;
+  bool view = false;  // run: write DIR/view.html at the end
 };
 
 Options parse(const std::vector<std::string>& args) {
@@ -94,6 +96,8 @@ Options parse(const std::vector<std::string>& args) {
       o.camera = value("--camera");
     } else if (a == "--no-overlay") {
       o.no_overlay = true;
+    } else if (a == "--view") {
+      o.view = true;
     } else if (a == "--overwrite") {
       o.overwrite = true;
     } else if (a == "--quiet" || a == "-q") {
@@ -248,6 +252,7 @@ int cmd_run(const Options& o) {
   if (!s.error.empty()) {
     std::cerr << "scoutsim: error: " << s.error << "\n";
     std::cerr << "scoutsim: log kept up to then in " << ro.out_dir << "/log.csv\n";
+    if (o.view) write_view_after_run(ro.out_dir, o.quiet);  // to see what went wrong
     return 1;
   }
   if (!o.quiet) std::cout << summary_paragraph(s, ro.out_dir) << "\n";
@@ -262,6 +267,7 @@ int cmd_run(const Options& o) {
       if (!o.quiet) std::cout << "video: " << o.video_file << "\n";
     }
   }
+  if (o.view) write_view_after_run(ro.out_dir, o.quiet);
   return 0;
 }
 
@@ -411,6 +417,7 @@ int cli_main(const std::vector<std::string>& args) {
   try {
     if (!args.empty() && args[0] == "plot") return cmd_plot({args.begin() + 1, args.end()});
     if (args.size() >= 2 && args[0] == "help" && args[1] == "plot") return cmd_plot({"--help"});
+    if (!args.empty() && args[0] == "view") return cmd_view({args.begin() + 1, args.end()});
     o = parse(args);
     if (o.command == "help" || o.command == "--help" || o.command == "-h") {
       const std::string topic = o.scenario;
@@ -419,6 +426,7 @@ int cli_main(const std::vector<std::string>& args) {
                     : topic == "bench-render" ? kBenchRenderUsage
                     : topic == "check"        ? kCheckUsage
                     : topic == "stance"       ? kStanceUsage
+                    : topic == "view"         ? usage::kViewUsage
                                               : kUsage);
       return 0;
     }
@@ -435,6 +443,7 @@ int cli_main(const std::vector<std::string>& args) {
     }
     if (o.stance_flags && o.command != "stance")
       throw UsageError("--leg and --after are options of stance");
+    if (o.view && o.command != "run") throw UsageError("--view is an option of run");
     if (o.command == "run") return cmd_run(o);
     if (o.command == "bench-render") return cmd_bench_render(o);
     if (wants_frames(o)) throw UsageError("--frames and --video are options of run");

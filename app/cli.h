@@ -1,4 +1,4 @@
-// The scoutsim command line: run, bench, check, stance, plot, bench-render and help.
+// The scoutsim command line: run, bench, check, stance, plot, view, bench-render and help.
 #pragma once
 
 #include <string>

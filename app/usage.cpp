@@ -11,6 +11,7 @@ const char* const kUsage =
     "  check SCENARIO    load the scenario, model and controller, run nothing\n"
     "  stance SCENARIO   compare one simulated stance with the analytic model\n"
     "  plot DIR          draw a run's log.csv as PNG figures (tools/plot.py)\n"
+    "  view DIR          write DIR/view.html, a page that replays the run in a browser\n"
     "  bench-render SCENARIO\n"
     "                    time a run's offscreen frames (frames per second)\n"
     "  help [COMMAND]    show help\n"
@@ -19,7 +20,7 @@ const char* const kUsage =
 
 const char* const kRunUsage =
     "usage: scoutsim run SCENARIO [--out DIR] [--set NAME=VALUE ...] [--duration S] [--quiet]\n"
-    "           [--frames DIR] [--fps N] [--size WxH] [--camera MODE] [--video FILE]\n"
+    "           [--frames DIR] [--fps N] [--size WxH] [--camera MODE] [--video FILE] [--view]\n"
     "\n"
     "Runs SCENARIO (a Lua file, e.g. examples/bound_open_loop.lua) and writes\n"
     "DIR/log.csv (one row per control tick) and DIR/summary.json, then prints a summary.\n"
@@ -33,6 +34,7 @@ const char* const kRunUsage =
     "                     runs on to the end), failure.detect (docs/scenarios.md)\n"
     "  --duration S       simulated seconds (same as --set duration_s=S)\n"
     "  --quiet            print nothing but errors\n"
+    "  --view             write DIR/view.html at the end, as 'scoutsim view DIR'\n"
     "\n"
     "Frames, rendered offscreen (docs/visualisation.md); they do not change the run:\n"
     "  --frames DIR       write a PNG per frame, DIR/frame_00000.png, ...\n"
@@ -50,6 +52,20 @@ const char* const kRunUsage =
     "on an error (log kept up to then), 2 bad usage, 3 a file could not be loaded or\n"
     "written (or --video without ffmpeg installed). Ctrl-C stops the run cleanly (log and\n"
     "summary kept up to then), then scoutsim ends by that signal (the shell shows 130).\n";
+
+const char* const kViewUsage =
+    "usage: scoutsim view DIR [--quiet]\n"
+    "\n"
+    "Writes DIR/view.html from the run in DIR (log.csv, model.json, summary.json): one\n"
+    "self-contained page, opened from the file system in Chromium or Firefox, that plays\n"
+    "the run: the robot from the side (planar models) or in 3D (drag to turn, wheel to\n"
+    "zoom), a scrub bar, play/pause and playback speed, and pitch, speed, leg angles,\n"
+    "torques and each leg's phase, slips and clipped torques against time with a cursor\n"
+    "that follows. The page's address seeks: view.html#t=2.5&play=0 (also speed=, view=\n"
+    "side or 3d, until=). docs/visualisation.md has more.\n"
+    "\n"
+    "Exit status: 0 written, 2 bad usage, 3 no such folder, no log or model.json in it,\n"
+    "or a damaged log (the message names the file and line).\n";
 
 const char* const kBenchUsage =
     "usage: scoutsim bench SCENARIO [--repeat N] [--duration S] [--set NAME=VALUE ...]\n"

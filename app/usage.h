@@ -9,5 +9,6 @@ extern const char* const kBenchUsage;
 extern const char* const kBenchRenderUsage;
 extern const char* const kCheckUsage;
 extern const char* const kStanceUsage;
+extern const char* const kViewUsage;
 
 }  // namespace scout::usage

@@ -10,6 +10,7 @@
 #include "engine/error.h"
 #include "engine/gait_failure.h"
 #include "engine/log_writer.h"
+#include "engine/model_json.h"
 #include "engine/output_dir.h"
 #include "engine/simulator.h"
 
@@ -175,6 +176,7 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
   if (opt.write_files) {
     out = std::make_unique<OutputDir>(opt.out_dir);
     log = std::make_unique<LogWriter>(out->partial("log.csv"), model);
+    write_text_file(out->partial("model.json"), model_json(model));  // for the replay page
   }
   const long total_ticks = std::lround(sc.duration_s / sim.config().control_dt_s);
   const long log_every =

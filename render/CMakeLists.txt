@@ -2,6 +2,16 @@
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 
+# The replay page (render/view/) compiled in, so that `scoutsim view` needs no files.
+set(_view_dir ${CMAKE_CURRENT_SOURCE_DIR}/view)
+set(_view_assets ${CMAKE_CURRENT_BINARY_DIR}/view_assets.cpp)
+add_custom_command(
+  OUTPUT ${_view_assets}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${_view_assets} -DHTML=${_view_dir}/view.html
+          -DJS=${_view_dir}/view.js -P ${_view_dir}/embed.cmake
+  DEPENDS ${_view_dir}/view.html ${_view_dir}/view.js ${_view_dir}/embed.cmake
+  COMMENT "Embedding the replay page (render/view)")
+
 add_library(scoutsim_render STATIC
   camera.cpp
   scene.cpp
@@ -12,6 +22,9 @@ add_library(scoutsim_render STATIC
   frame_recorder.cpp
   video.cpp
   program.cpp
+  log_table.cpp
+  view_page.cpp
+  ${_view_assets}
 )
 target_include_directories(scoutsim_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scoutsim_render PUBLIC scoutsim_engine PRIVATE PkgConfig::OSMESA PkgConfig::PNG)

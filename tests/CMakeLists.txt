@@ -18,8 +18,8 @@ foreach(src ${_test_sources})
   scout_test(${name})
 endforeach()
 
-# The offscreen-frame and plot tests read PNG files with the render library.
-foreach(name render plot)
+# The offscreen-frame, plot and view tests use the render library (PNG files, the page).
+foreach(name render plot log_table model_json view_page view_browser)
   if(TARGET ${name}_test)
     target_link_libraries(${name}_test PRIVATE scoutsim_render)
   endif()
