@@ -9,7 +9,13 @@ function(scout_test name)
     SCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SCOUT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     SCOUTSIM_BIN="$<TARGET_FILE:scoutsim>")
-  gtest_discover_tests(${name}_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 30)
+  # The browser tests start two Chromiums each: one such test at a time.
+  set(_properties "")
+  if(name STREQUAL "view_browser")
+    set(_properties PROPERTIES RESOURCE_LOCK browser)
+  endif()
+  gtest_discover_tests(${name}_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 30
+                       ${_properties})
 endfunction()
 
 file(GLOB _test_sources RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)

@@ -8,6 +8,7 @@ packages=(
   libode-dev liblua5.4-dev libeigen3-dev libgtest-dev   # engine, bindings, tests
   libosmesa6-dev libpng-dev            # offscreen frames
   ffmpeg                               # --video (and its test)
+  chromium                             # the view page's browser test (headless)
   python3 python3-matplotlib python3-numpy              # plots (tools/plot.py)
 )
 
