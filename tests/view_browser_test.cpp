@@ -16,8 +16,8 @@ namespace scout::render {
 namespace {
 
 constexpr int kWidth = 1000, kHeight = 1000;  // px, the browser window (device pixel ratio 1)
-constexpr int kPlotMargins = 62 + 14;         // px, left and right of the plots (view.js)
-constexpr double kSceneShare = 0.36;          // of the window's height, the scene (view.html)
+constexpr int kPlotLeft = 76, kPlotMargins = kPlotLeft + 14;  // px, round the plots (view.js)
+constexpr double kSceneShare = 0.36;  // of the window's height, the scene (view.html)
 
 bool same(Rgb8 a, Rgb8 b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
 const Rgb8 kBody{70, 130, 180}, kCursor{224, 0, 224};
@@ -133,7 +133,7 @@ TEST(ViewBrowser, TheRobotIsDrawnAndTheCursorFollowsThePlayback) {
   const double expected_px = (kWidth - kPlotMargins) / 2.0;
   EXPECT_NEAR(after_play - at_start, expected_px, 0.02 * expected_px);
   // And at 0.5 s of 2 s, a quarter of the way along.
-  EXPECT_NEAR(at_start, 62 + 0.25 * (kWidth - kPlotMargins), 0.02 * expected_px);
+  EXPECT_NEAR(at_start, kPlotLeft + 0.25 * (kWidth - kPlotMargins), 0.02 * expected_px);
 }
 
 TEST(ViewBrowser, TheThreeDModelIsDrawnInThreeD) {

@@ -251,23 +251,30 @@ function camera3d(w, h, target) {
     if (qb[2] < near) qb = cut(qb, qa);
     return [screen(qa), screen(qb)];
   };
-  return { eye, project, segment, pxPerM: (p) => focal / Math.max(0.05, toCam(p)[2]) };
+  // A polygon cut at the near plane (Sutherland-Hodgman against that one plane).
+  const polygon = (pts) => {
+    const near = 0.05, q = pts.map(toCam), out = [];
+    for (let k = 0; k < q.length; ++k) {
+      const a = q[k], b = q[(k + 1) % q.length];
+      if (a[2] >= near) out.push(a);
+      if ((a[2] >= near) !== (b[2] >= near)) {
+        const m = (near - a[2]) / (b[2] - a[2]);
+        out.push(a.map((x, j) => x + m * (b[j] - x)));
+      }
+    }
+    return out.length >= 3 ? out.map(screen) : null;
+  };
+  return { eye, project, segment, polygon, pxPerM: (p) => focal / Math.max(0.05, toCam(p)[2]) };
 }
 
 function drawGround3d(ctx, w, h, cam, target) {
-  const reach_m = 6, y0 = target[1] - reach_m, y1 = target[1] + reach_m;
+  const reach_m = 12, y0 = target[1] - reach_m, y1 = target[1] + reach_m;
   for (const seg of terrain.segments) {
     const xa = Math.max(seg.x0_m, target[0] - reach_m), xb = Math.min(seg.x1_m, target[0] + reach_m);
     if (xa >= xb) continue;
     const za = terrain.height(xa), zb = terrain.height(xb);
-    const quad = [[xa, y0, za], [xb, y0, zb], [xb, y1, zb], [xa, y1, za]];
-    // Drawn in strips so that no corner needs to be projected from behind the camera.
-    for (let k = 0; k < 24; ++k) {
-      const a = k / 24, b = (k + 1) / 24;
-      const p = [lerp3(quad[0], quad[3], a), lerp3(quad[1], quad[2], a),
-                 lerp3(quad[1], quad[2], b), lerp3(quad[0], quad[3], b)].map(cam.project);
-      if (p.every((q) => q)) polygon(ctx, p, COLOUR.ground);
-    }
+    const surface = cam.polygon([[xa, y0, za], [xb, y0, zb], [xb, y1, zb], [xa, y1, za]]);
+    if (surface) polygon(ctx, surface, COLOUR.ground);
     for (let x = Math.ceil(xa * 2) / 2; x <= xb; x += 0.5) {
       const s = cam.segment([x, y0, terrain.height(x)], [x, y1, terrain.height(x)]);
       const metre = Math.abs(x - Math.round(x)) < 1e-9;
@@ -339,7 +346,6 @@ const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
 const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
 const norm = (a) => { const l = Math.hypot(...a) || 1; return a.map((x) => x / l); };
-const lerp3 = (a, b, k) => a.map((x, j) => x + k * (b[j] - x));
 
 // ---- plots ----------------------------------------------------------------------------
 // Each panel: a title with its unit, series against time; the phase strip marks slip
@@ -360,7 +366,7 @@ function panels() {
   return list.filter((p) => p.series.length && p.series.every((s) => s.data));
 }
 
-const plotLayout = { left: 62, right: 14, top: 8, gap: 26, phaseRow: 18 };
+const plotLayout = { left: 76, right: 14, top: 8, gap: 26, phaseRow: 18 };
 
 function layoutPlots(w, h, list) {
   const L = plotLayout;
@@ -419,21 +425,65 @@ function drawPanel(ctx, box) {
   ctx.beginPath();
   ctx.rect(box.x, box.y, box.w, box.h);
   ctx.clip();
-  for (const s of box.series) {
-    ctx.strokeStyle = s.colour;
+  for (const s of box.series) traceSeries(ctx, box, s.data, y, s.colour);
+  ctx.restore();
+}
+
+// A series as a path point by point; where points are denser than pixels, as one bar a
+// pixel column from its lowest to its highest value, the column before's last included
+// so that the bars join (the same picture; a stroked zigzag is slow to rasterise).
+function traceSeries(ctx, box, data, y, colour) {
+  if (N <= 2 * box.w) {
+    ctx.strokeStyle = colour;
     ctx.lineWidth = 1.2;
     ctx.beginPath();
     let pen = false;
     for (let i = 0; i < N; ++i) {
-      const val = s.data[i];
+      const val = data[i];
       if (val == null) { pen = false; continue; }
-      const px = tx(box, T[i]), py = y(val);
-      if (pen) ctx.lineTo(px, py); else ctx.moveTo(px, py);
+      if (pen) ctx.lineTo(tx(box, T[i]), y(val)); else ctx.moveTo(tx(box, T[i]), y(val));
       pen = true;
     }
     ctx.stroke();
+    return;
   }
-  ctx.restore();
+  ctx.fillStyle = colour;
+  let column = null, lo = 0, hi = 0, last = null;
+  const flush = () => {
+    if (column != null) ctx.fillRect(column, y(hi) - 0.6, 1.2, Math.max(1.2, y(lo) - y(hi) + 0.6));
+    column = null;
+  };
+  for (let i = 0; i < N; ++i) {
+    const val = data[i];
+    if (val == null) { flush(); last = null; continue; }
+    const c = Math.floor(tx(box, T[i]));
+    if (c !== column) {
+      flush();
+      column = c;
+      lo = hi = last != null ? last : val;
+    }
+    if (val < lo) lo = val;
+    if (val > hi) hi = val;
+    last = val;
+  }
+  flush();
+}
+
+// Calls draw(xa, xb) for each run of rows where test(i) holds, runs closer than a pixel
+// merged: one rectangle for what the eye sees as one mark.
+function eachRun(box, test, draw) {
+  let start = -1, pending = null;
+  for (let i = 0; i <= N; ++i) {
+    const on = i < N && test(i);
+    if (on && start < 0) start = i;
+    if (!on && start >= 0) {
+      const xa = tx(box, T[start]), xb = Math.max(xa + 1, tx(box, i < N ? T[i] : t1));
+      if (pending && xa <= pending[1] + 1) pending[1] = xb;
+      else { if (pending) draw(pending[0], pending[1]); pending = [xa, xb]; }
+      start = -1;
+    }
+  }
+  if (pending) draw(pending[0], pending[1]);
 }
 
 // One row per leg: loading and unloading as coloured bars (flight blank), and marks for
@@ -455,16 +505,14 @@ function drawPhases(ctx, box) {
     ctx.textAlign = "left";
     const phase = leg.c("phase"), slip = leg.c("true_slip"), motor = leg.c("motor_clip");
     const slipClip = leg.c("slip_clip");
-    for (let i = 0; i < N - 1; ++i) {
-      const xa = tx(box, T[i]), xb = Math.max(xa + 1, tx(box, T[i + 1]));
-      if (phase && phase[i] > 0) {
-        ctx.fillStyle = phase[i] === PHASE.loading ? COLOUR.loading : COLOUR.unloading;
-        ctx.fillRect(xa, y + 4, xb - xa, rowH - 10);
-      }
-      if (slip && slip[i]) { ctx.fillStyle = COLOUR.slip; ctx.fillRect(xa, y, xb - xa, 4); }
-      if (motor && motor[i]) { ctx.fillStyle = COLOUR.motorClip; ctx.fillRect(xa, y + rowH - 6, xb - xa, 2); }
-      if (slipClip && slipClip[i]) { ctx.fillStyle = COLOUR.slipClip; ctx.fillRect(xa, y + rowH - 4, xb - xa, 2); }
+    const bar = (colour, y0, hgt) => (xa, xb) => { ctx.fillStyle = colour; ctx.fillRect(xa, y0, xb - xa, hgt); };
+    if (phase) {
+      eachRun(box, (i) => phase[i] === PHASE.loading, bar(COLOUR.loading, y + 4, rowH - 10));
+      eachRun(box, (i) => phase[i] === PHASE.unloading, bar(COLOUR.unloading, y + 4, rowH - 10));
     }
+    if (slip) eachRun(box, (i) => slip[i] > 0, bar(COLOUR.slip, y, 4));
+    if (motor) eachRun(box, (i) => motor[i] > 0, bar(COLOUR.motorClip, y + rowH - 6, 2));
+    if (slipClip) eachRun(box, (i) => slipClip[i] > 0, bar(COLOUR.slipClip, y + rowH - 4, 2));
   });
   // The time axis under the strip.
   ctx.fillStyle = "#444";
@@ -551,12 +599,15 @@ function drawScene() {
 }
 
 function render() {
+  const start = performance.now();
   drawScene();
   drawPlots();
   ui.time.textContent = `${state.t.toFixed(3)} / ${t1.toFixed(3)} s`;
   ui.scrub.value = String(state.t);
   ui.play.textContent = state.playing ? "Pause" : "Play";
-  document.body.dataset.t = state.t.toFixed(4);  // what was drawn, for a test to read
+  // What was drawn and how long it took (ms), for a test or a measurement to read.
+  document.body.dataset.t = state.t.toFixed(4);
+  document.body.dataset.frameMs = (performance.now() - start).toFixed(1);
 }
 
 function seek(t) {
@@ -667,3 +718,4 @@ function describe() {
 describe();
 wire();
 readHash();
+document.body.dataset.readyMs = performance.now().toFixed(0);  // from the page's start
