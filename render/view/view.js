@@ -359,6 +359,7 @@ function panels() {
   const list = [
     { title: "pitch [deg]", series: [{ label: "pitch", data: col.pitch_deg, colour: "#333" }] },
     { title: "forward speed [m/s]", series: [{ label: "speed", data: col.forward_mps, colour: "#333" }] },
+    { title: "body height [m]", series: [{ label: "height", data: col.z, colour: "#333" }] },
     perLeg(first("leg_deg", "hip_deg"), first("leg_deg", "hip_deg") === "leg_deg"
       ? "leg angle from the vertical [deg]" : "hip angle [deg]"),
     perLeg("torque_nm", "applied hip torque [N m]"),
