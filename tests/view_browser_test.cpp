@@ -15,7 +15,7 @@
 namespace scout::render {
 namespace {
 
-constexpr int kWidth = 1000, kHeight = 1000;  // px, the browser window (device pixel ratio 1)
+constexpr int kWidth = 1000, kHeight = 1100;  // px, the browser window (device pixel ratio 1)
 constexpr int kPlotLeft = 76, kPlotMargins = kPlotLeft + 14;  // px, round the plots (view.js)
 constexpr double kSceneShare = 0.36;  // of the window's height, the scene (view.html)
 

@@ -2,7 +2,7 @@
 // view, a scrub bar, play/pause and playback speed, and plots of pitch, speed, leg
 // angles, torques and each leg's phase with a cursor that follows the playback.
 // Plain canvas, no libraries. Frames: log frame (x forward, y left, z up, metres).
-// The URL hash seeks: view.html#t=2.5&play=0&speed=1&view=side&until=4.
+// The URL hash seeks: view.html#t=2.5&play=0&speed=1&view=side&window=2&until=4.
 "use strict";
 
 // ---- colours (the browser test looks for the body's and the cursor's) -----------------
@@ -367,13 +367,19 @@ function panels() {
   return list.filter((p) => p.series.length && p.series.every((s) => s.data));
 }
 
-const plotLayout = { left: 76, right: 14, top: 8, gap: 26, phaseRow: 18 };
+const plotLayout = { left: 76, right: 14, top: 8, gap: 26, title: 16, minPanel: 56, phaseRow: 18 };
+
+// px: the plots' height below which panels would be too short to read (the page scrolls).
+function plotsMinHeight(count) {
+  const L = plotLayout;
+  return L.top + count * (L.minPanel + L.title + L.gap) + legs.length * L.phaseRow + 50;
+}
 
 function layoutPlots(w, h, list) {
   const L = plotLayout;
   const phaseH = legs.length * L.phaseRow + 22;
   const usable = h - L.top - phaseH - list.length * L.gap - 22;
-  const ph = Math.max(40, usable / list.length);
+  const ph = Math.max(L.minPanel + L.title, usable / list.length);
   let y = L.top;
   const boxes = list.map((p) => {
     const box = { ...p, x: L.left, y: y + 16, w: w - L.left - L.right, h: ph - 16 };
@@ -384,22 +390,52 @@ function layoutPlots(w, h, list) {
   return { boxes, phase };
 }
 
-const tx = (box, t) => box.x + ((t - t0) / (t1 - t0 || 1)) * box.w;
+// The plots' time span: the whole run, or a window of `width_s` around the cursor.
+const span = { a: t0, b: t1, i0: 0, i1: N - 1, width_s: 0 };
+
+function spanAround(t) {
+  const w = span.width_s;
+  if (!(w > 0) || w >= t1 - t0) return [t0, t1];
+  const a = Math.min(Math.max(t0, t - w / 2), t1 - w);
+  return [a, a + w];
+}
+
+function setSpan(a, b) {
+  span.a = a;
+  span.b = b;
+  span.i0 = Math.max(0, indexAt(a) - 1);
+  span.i1 = Math.min(N - 1, indexAt(b) + 1);
+}
+
+const tx = (box, t) => box.x + ((t - span.a) / (span.b - span.a || 1)) * box.w;
 
 function niceStep(range, count) {
   const raw = range / count, p = Math.pow(10, Math.floor(Math.log10(raw)));
   return [1, 2, 5, 10].map((k) => k * p).find((s) => s >= raw) || raw;
 }
 
-function drawPanel(ctx, box) {
-  let lo = Infinity, hi = -Infinity;
-  for (const s of box.series)
-    for (let i = 0; i < s.data.length; ++i) {
-      const x = s.data[i];
+// The lowest and highest value of a whole series (the axes stay put as a window moves).
+function extent(data) {
+  if (!data.extent) {
+    let lo = Infinity, hi = -Infinity;
+    for (let i = 0; i < data.length; ++i) {
+      const x = data[i];
       if (x == null) continue;
       if (x < lo) lo = x;
       if (x > hi) hi = x;
     }
+    data.extent = [lo, hi];
+  }
+  return data.extent;
+}
+
+function drawPanel(ctx, box) {
+  let lo = Infinity, hi = -Infinity;
+  for (const s of box.series) {
+    const [a, b] = extent(s.data);
+    lo = Math.min(lo, a);
+    hi = Math.max(hi, b);
+  }
   if (!(hi > lo)) { lo -= 1; hi += 1; }
   const pad = 0.06 * (hi - lo);
   lo -= pad; hi += pad;
@@ -413,7 +449,7 @@ function drawPanel(ctx, box) {
   ctx.fillStyle = "#444";
   ctx.font = "11px sans-serif";
   ctx.textAlign = "right";
-  const step = niceStep(hi - lo, 4);
+  const step = niceStep(hi - lo, Math.max(3, Math.min(5, Math.floor(box.h / 18))));
   for (let g = Math.ceil(lo / step) * step; g <= hi; g += step) {
     const gy = Math.round(y(g)) + 0.5;
     line(ctx, [box.x, gy], [box.x + box.w, gy], 1, Math.abs(g) < step / 1e6 ? "#999" : "#eee");
@@ -434,12 +470,12 @@ function drawPanel(ctx, box) {
 // pixel column from its lowest to its highest value, the column before's last included
 // so that the bars join (the same picture; a stroked zigzag is slow to rasterise).
 function traceSeries(ctx, box, data, y, colour) {
-  if (N <= 2 * box.w) {
+  if (span.i1 - span.i0 <= 3 * box.w) {
     ctx.strokeStyle = colour;
     ctx.lineWidth = 1.2;
     ctx.beginPath();
     let pen = false;
-    for (let i = 0; i < N; ++i) {
+    for (let i = span.i0; i <= span.i1; ++i) {
       const val = data[i];
       if (val == null) { pen = false; continue; }
       if (pen) ctx.lineTo(tx(box, T[i]), y(val)); else ctx.moveTo(tx(box, T[i]), y(val));
@@ -454,7 +490,7 @@ function traceSeries(ctx, box, data, y, colour) {
     if (column != null) ctx.fillRect(column, y(hi) - 0.6, 1.2, Math.max(1.2, y(lo) - y(hi) + 0.6));
     column = null;
   };
-  for (let i = 0; i < N; ++i) {
+  for (let i = span.i0; i <= span.i1; ++i) {
     const val = data[i];
     if (val == null) { flush(); last = null; continue; }
     const c = Math.floor(tx(box, T[i]));
@@ -474,8 +510,9 @@ function traceSeries(ctx, box, data, y, colour) {
 // merged: one rectangle for what the eye sees as one mark.
 function eachRun(box, test, draw) {
   let start = -1, pending = null;
-  for (let i = 0; i <= N; ++i) {
-    const on = i < N && test(i);
+  const end = span.i1 + 1;
+  for (let i = span.i0; i <= end; ++i) {
+    const on = i < end && test(i);
     if (on && start < 0) start = i;
     if (!on && start >= 0) {
       const xa = tx(box, T[start]), xb = Math.max(xa + 1, tx(box, i < N ? T[i] : t1));
@@ -519,8 +556,8 @@ function drawPhases(ctx, box) {
   ctx.fillStyle = "#444";
   ctx.font = "11px sans-serif";
   ctx.textAlign = "center";
-  const step = niceStep(t1 - t0 || 1, 10);
-  for (let t = Math.ceil(t0 / step) * step; t <= t1 + 1e-9; t += step)
+  const step = niceStep(span.b - span.a || 1, 10);
+  for (let t = Math.ceil(span.a / step) * step; t <= span.b + 1e-9; t += step)
     ctx.fillText(String(+t.toFixed(6)), tx(box, t), box.y + box.h + 12);
   ctx.fillText("time [s]", box.x + box.w / 2, box.y + box.h + 26);
   ctx.textAlign = "left";
@@ -535,13 +572,17 @@ const ui = {
   time: document.getElementById("time"),
   speed: document.getElementById("speed"),
   mode: document.getElementById("mode"),
+  window: document.getElementById("window"),
 };
 const state = { t: t0, playing: false, speed: 1, until: null, mode: is3d ? "3d" : "side", last: 0 };
 let plotCache = null, plotGeometry = null;
 
 function drawPlots() {
   const canvas = ui.plots, ctx = canvas.getContext("2d");
-  if (fitCanvas(canvas) || !plotCache) {
+  const [a, b] = spanAround(state.t);
+  const moved = a !== span.a || b !== span.b;
+  if (fitCanvas(canvas) || !plotCache || moved) {
+    setSpan(a, b);
     const dpr = window.devicePixelRatio || 1;
     plotCache = document.createElement("canvas");
     plotCache.width = canvas.width;
@@ -553,9 +594,10 @@ function drawPlots() {
     plotGeometry = layoutPlots(canvas.width / dpr, canvas.height / dpr, panels());
     for (const box of plotGeometry.boxes) drawPanel(c, box);
     drawPhases(c, plotGeometry.phase);
-    if (summary && summary.crashed && summary.crash_time_s != null)
+    const crash_s = summary && summary.crashed ? summary.crash_time_s : null;
+    if (crash_s != null && crash_s >= span.a && crash_s <= span.b)
       for (const box of [...plotGeometry.boxes, plotGeometry.phase]) {
-        const x = tx(box, summary.crash_time_s);
+        const x = tx(box, crash_s);
         c.setLineDash([4, 3]);
         line(c, [x, box.y], [x, box.y + box.h], 1, COLOUR.crash);
         c.setLineDash([]);
@@ -636,12 +678,16 @@ function frame() {
   if (state.playing) setTimeout(frame, 16); else setPlaying(false);
 }
 
-// view.html#t=2.5&play=0&speed=1&view=side&until=4
+// view.html#t=2.5&play=0&speed=1&view=side&window=2&until=4
 function readHash() {
   const p = new URLSearchParams(location.hash.replace(/^#/, ""));
   if (p.has("speed")) {
     const s = parseFloat(p.get("speed"));
     if (s > 0) { state.speed = s; ui.speed.value = String(s); }
+  }
+  if (p.has("window")) {
+    span.width_s = Math.max(0, parseFloat(p.get("window")) || 0);
+    ui.window.value = String(span.width_s);
   }
   if (p.has("view") && is3d && ["3d", "side"].includes(p.get("view"))) state.mode = p.get("view");
   ui.mode.value = state.mode;
@@ -651,11 +697,13 @@ function readHash() {
 }
 
 function shareMoment() {
-  const hash = `#t=${state.t.toFixed(3)}&play=0&speed=${state.speed}` + (is3d ? `&view=${state.mode}` : "");
+  const hash = `#t=${state.t.toFixed(3)}&play=0&speed=${state.speed}` +
+    (span.width_s > 0 ? `&window=${span.width_s}` : "") + (is3d ? `&view=${state.mode}` : "");
   history.replaceState(null, "", hash);
 }
 
 function wire() {
+  ui.plots.style.minHeight = `${plotsMinHeight(panels().length)}px`;
   ui.scrub.min = String(t0);
   ui.scrub.max = String(t1);
   ui.play.onclick = () => setPlaying(!state.playing);
@@ -663,6 +711,7 @@ function wire() {
   ui.scrub.onchange = () => { if (!state.playing) shareMoment(); };
   ui.speed.onchange = () => { state.speed = parseFloat(ui.speed.value); };
   ui.mode.onchange = () => { state.mode = ui.mode.value; render(); };
+  ui.window.onchange = () => { span.width_s = parseFloat(ui.window.value); render(); };
   if (!is3d) document.getElementById("mode-label").style.display = "none";
   window.addEventListener("hashchange", readHash);
   window.addEventListener("resize", render);
@@ -677,7 +726,7 @@ function wire() {
   });
   ui.plots.addEventListener("click", (e) => {
     const rect = ui.plots.getBoundingClientRect(), box = plotGeometry.phase;
-    seek(t0 + ((e.clientX - rect.left - box.x) / box.w) * (t1 - t0));
+    seek(span.a + ((e.clientX - rect.left - box.x) / box.w) * (span.b - span.a));
     shareMoment();
   });
   let drag = null;
