@@ -136,10 +136,12 @@ TEST(ViewBrowser, TheRobotIsDrawnAndTheCursorFollowsThePlayback) {
   EXPECT_NEAR(at_start, kPlotLeft + 0.25 * (kWidth - kPlotMargins), 0.02 * expected_px);
 }
 
-TEST(ViewBrowser, TheThreeDModelIsDrawnInThreeD) {
+TEST(ViewBrowser, TheThreeDModelIsDrawnInThreeDAndThePlotsNarrowToAWindow) {
   if (chromium().empty()) GTEST_SKIP() << kNoBrowser;
   const std::string page = page_of("examples/bound_3d.lua", 1, "view_browser_3d");
-  const std::vector<Image> shots = screenshots(page, {"t=0.8&play=0", "t=0.8&play=0&view=side"});
+  // The second also narrows the plots to 0.2 s around the cursor.
+  const std::vector<Image> shots =
+      screenshots(page, {"t=0.8&play=0", "t=0.3&play=0&view=side&window=0.2"});
   ASSERT_EQ(shots.size(), 2u);
   // 3D: the lit faces are shades of the body's blue; the side view has it exact.
   long bluish = 0;
@@ -151,7 +153,10 @@ TEST(ViewBrowser, TheThreeDModelIsDrawnInThreeD) {
   EXPECT_GT(bluish, 3000);
   EXPECT_EQ(find(shots[0], kBody, 0, kSceneBottom).pixels < bluish, true);
   EXPECT_GT(find(shots[1], kBody, 0, kSceneBottom).pixels, 3000);
-  EXPECT_FALSE(std::isnan(cursor_x(shots[0]))) << "no cursor in the plots";
+  // 0.8 s of 1 s along the whole run; in the middle of the window from 0.2 to 0.4 s.
+  const double plot_px = kWidth - kPlotMargins;
+  EXPECT_NEAR(cursor_x(shots[0]), kPlotLeft + 0.8 * plot_px, 0.02 * plot_px);
+  EXPECT_NEAR(cursor_x(shots[1]), kPlotLeft + 0.5 * plot_px, 0.01 * plot_px);
 }
 
 }  // namespace
