@@ -5,12 +5,16 @@ pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 # The replay page (render/view/) compiled in, so that `scoutsim view` needs no files.
 set(_view_dir ${CMAKE_CURRENT_SOURCE_DIR}/view)
 set(_view_assets ${CMAKE_CURRENT_BINARY_DIR}/view_assets.cpp)
+# The page's script, in the order it runs.
+set(_view_js ${_view_dir}/data.js ${_view_dir}/scene.js ${_view_dir}/plots.js ${_view_dir}/page.js)
+string(REPLACE ";" "|" _view_js_arg "${_view_js}")
 add_custom_command(
   OUTPUT ${_view_assets}
   COMMAND ${CMAKE_COMMAND} -DOUT=${_view_assets} -DHTML=${_view_dir}/view.html
-          -DJS=${_view_dir}/view.js -P ${_view_dir}/embed.cmake
-  DEPENDS ${_view_dir}/view.html ${_view_dir}/view.js ${_view_dir}/embed.cmake
-  COMMENT "Embedding the replay page (render/view)")
+          "-DJS=${_view_js_arg}" -P ${_view_dir}/embed.cmake
+  DEPENDS ${_view_dir}/view.html ${_view_js} ${_view_dir}/embed.cmake
+  COMMENT "Embedding the replay page (render/view)"
+  VERBATIM)
 
 add_library(scoutsim_render STATIC
   camera.cpp

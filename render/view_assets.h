@@ -1,4 +1,4 @@
-// The replay page's HTML and script (render/view/view.html, view.js), compiled in by
+// The replay page's HTML and script (render/view/view.html and *.js), compiled in by
 // render/view/embed.cmake so that `scoutsim view` works from any folder.
 #pragma once
 

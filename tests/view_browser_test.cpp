@@ -1,7 +1,7 @@
 // The replay page in a real browser: headless Chromium (Debian's) opens view.html from
 // the file system, seeks or plays to a time given in the address, and takes a
 // screenshot; the test finds the robot's body and the plots' cursor by their colours
-// (render/view/view.js: body #4682b4, cursor #e000e0). Skipped, saying so, where
+// (render/view/data.js: body #4682b4, cursor #e000e0). Skipped, saying so, where
 // Chromium is not installed; tools/install-deps.sh installs it, so CI runs it.
 #include <gtest/gtest.h>
 
@@ -16,7 +16,7 @@ namespace scout::render {
 namespace {
 
 constexpr int kWidth = 1000, kHeight = 1100;  // px, the browser window (device pixel ratio 1)
-constexpr int kPlotLeft = 76, kPlotMargins = kPlotLeft + 14;  // px, round the plots (view.js)
+constexpr int kPlotLeft = 76, kPlotMargins = kPlotLeft + 14;  // px, round the plots (plots.js)
 constexpr double kSceneShare = 0.36;  // of the window's height, the scene (view.html)
 
 bool same(Rgb8 a, Rgb8 b) { return a.r == b.r && a.g == b.g && a.b == b.b; }

@@ -1,0 +1,124 @@
+// The replay page of a scoutsim run, part 1 of 4 (data.js, scene.js, plots.js, page.js,
+// concatenated in that order into one script by render/view/embed.cmake): the colours,
+// the run's data, the terrain and the robot's pose at a time. Plain canvas, no
+// libraries. Frames: log frame (x forward, y left, z up, metres).
+"use strict";
+
+// ---- colours (the browser test looks for the body's and the cursor's) -----------------
+const COLOUR = {
+  body: "#4682b4",  // steel blue, the body in the side view
+  nose: "#23415a",
+  upper: "#3a3a3a",
+  lower: "#b9bcc0",
+  toeFlight: "#202020",
+  loading: "#2e9e44",
+  unloading: "#e0a800",
+  slip: "#d62728",
+  motorClip: "#7b3fbf",
+  slipClip: "#17a2b8",
+  cursor: "#e000e0",
+  ground: "#c9c2b4",
+  groundLine: "#8f8776",
+  origin: "#d03030",
+  sky: "#dfe8ef",
+  crash: "#555555",
+};
+const LEG_COLOURS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#8c564b", "#e377c2", "#7f7f7f"];
+const PHASE = { flight: 0, loading: 1, unloading: 2 };
+
+// ---- the run's data ---------------------------------------------------------------------
+function readJson(id) {
+  const el = document.getElementById(id);
+  return el ? JSON.parse(el.textContent) : null;
+}
+
+const model = readJson("model-json");
+const summary = readJson("summary-json");
+const run = readJson("run-json");
+const col = run.columns;
+const T = col.t;  // s
+const N = T.length;
+const t0 = T[0], t1 = T[N - 1];
+const legs = model.legs.map((leg, i) => ({
+  name: leg.name,
+  colour: LEG_COLOURS[i % LEG_COLOURS.length],
+  hip: leg.hip,                      // m, body frame (forward_m, left_m, up_m)
+  rest_m: leg.rest_length_m,         // m
+  toe_m: leg.toe_radius_m,           // m
+  c: (name) => col[leg.name + "_" + name] || null,
+}));
+const is3d = !model.planar;
+
+// ---- the terrain: one place, a list of segments (x, z) along the run ----------------------
+// Today the flat floor; steps and slopes will add segments here.
+const terrain = {
+  segments: [{ x0_m: Math.min(...sampled(col.x), 0) - 10, z0_m: 0,
+               x1_m: Math.max(...sampled(col.x), 0) + 10, z1_m: 0 }],
+  height(x_m) {
+    for (const s of this.segments)
+      if (x_m >= s.x0_m && x_m <= s.x1_m)
+        return s.z0_m + (s.z1_m - s.z0_m) * (x_m - s.x0_m) / (s.x1_m - s.x0_m || 1);
+    return 0;
+  },
+};
+
+function sampled(a) {  // a few values of a long column (Math.min(...a) overflows the stack)
+  const out = [];
+  for (let i = 0; i < a.length; i += Math.max(1, Math.floor(a.length / 500))) out.push(a[i]);
+  out.push(a[a.length - 1]);
+  return out;
+}
+
+// ---- the pose at a time -----------------------------------------------------------------
+function indexAt(t) {  // last row at or before t
+  let lo = 0, hi = N - 1;
+  if (t <= T[0]) return 0;
+  if (t >= T[hi]) return hi;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (T[mid] <= t) lo = mid; else hi = mid;
+  }
+  return lo;
+}
+
+const deg = Math.PI / 180;
+const v = (name, i, fallback = 0) => (col[name] && col[name][i] != null ? col[name][i] : fallback);
+
+// Body rotation as the engine has it, Ry(yaw) Rz(pitch) Rx(roll) in the engine frame
+// (x forward, y up, z right); returned as a function taking engine-frame vectors.
+function engineRotation(roll, pitch, yaw) {
+  const [cr, sr, cp, sp, cy, sy] = [Math.cos(roll), Math.sin(roll), Math.cos(pitch),
+                                    Math.sin(pitch), Math.cos(yaw), Math.sin(yaw)];
+  return ([x, y, z]) => {
+    let [a, b, c] = [x, cr * y - sr * z, sr * y + cr * z];   // Rx(roll)
+    [a, b] = [cp * a - sp * b, sp * a + cp * b];              // Rz(pitch)
+    return [cy * a + sy * c, b, -sy * a + cy * c];            // Ry(yaw)
+  };
+}
+const toLog = ([x, y, z]) => [x, -z, y];    // engine frame to log frame
+const toEngine = ([x, y, z]) => [x, z, -y];
+
+// The robot at row i: body centre and rotation, and each leg's hip, toe and flags.
+function poseAt(i) {
+  const pos = [v("x", i), v("y", i), v("z", i)];
+  const R = engineRotation(v("roll_deg", i) * deg, v("pitch_deg", i) * deg, v("yaw_deg", i) * deg);
+  const world = (bodyLog) => {  // a point in the body frame (log axes) to the world
+    const r = toLog(R(toEngine(bodyLog)));
+    return [pos[0] + r[0], pos[1] + r[1], pos[2] + r[2]];
+  };
+  const legPoses = legs.map((leg) => {
+    const hipDeg = leg.c("hip_deg")[i], len = leg.c("len_m")[i];
+    const hip = world([leg.hip.forward_m, leg.hip.left_m, leg.hip.up_m]);
+    // The leg turns about the body's lateral axis: toe forward for a positive hip angle.
+    const d = toLog(R([Math.sin(hipDeg * deg), -Math.cos(hipDeg * deg), 0]));
+    const at = (s) => [hip[0] + d[0] * s, hip[1] + d[1] * s, hip[2] + d[2] * s];
+    const flag = (name) => (leg.c(name) ? leg.c(name)[i] : 0);
+    return {
+      leg, hip, at, len_m: len,
+      toe: at(len - leg.toe_m),
+      phase: flag("phase"), slip: flag("true_slip"), motorClip: flag("motor_clip"),
+      slipClip: flag("slip_clip"),
+    };
+  });
+  return { pos, world, legs: legPoses };
+}
