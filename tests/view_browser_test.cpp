@@ -31,8 +31,20 @@ std::string chromium() {
   return "";
 }
 
-// Screenshots of `page` at each address hash, two browsers at a time.
-std::vector<Image> screenshots(const std::string& page, const std::vector<std::string>& hashes) {
+// What a browser showed: the screenshot and the page's DOM after its script ran.
+struct Shot {
+  Image image;
+  std::string dom;
+};
+
+// The number in the DOM's attribute `name` (data-toe-max-m="0.001"), NAN when absent.
+double attribute(const std::string& dom, const std::string& name) {
+  const size_t at = dom.find(" " + name + "=\"");
+  return at == std::string::npos ? NAN : std::atof(dom.c_str() + at + name.size() + 3);
+}
+
+// Screenshots of `page` at each address hash, all at once (two at most are asked for).
+std::vector<Shot> screenshots(const std::string& page, const std::vector<std::string>& hashes) {
   const std::string browser = chromium();
   const std::string dir = std::filesystem::path(page).parent_path().string();
   std::string command;
@@ -42,18 +54,19 @@ std::vector<Image> screenshots(const std::string& page, const std::vector<std::s
                " --headless --disable-gpu --no-sandbox --no-first-run --hide-scrollbars"
                " --user-data-dir=" +
                dir + "/profile" + n + " --window-size=" + std::to_string(kWidth) + "," +
-               std::to_string(kHeight) + " --virtual-time-budget=4000 --screenshot=" + dir +
-               "/shot" + n + ".png 'file://" + page + "#" + hashes[k] + "' >" + dir + "/browser" +
-               n + ".txt 2>&1 &\n";
+               std::to_string(kHeight) +
+               " --virtual-time-budget=4000 --dump-dom --screenshot=" + dir + "/shot" + n +
+               ".png 'file://" + page + "#" + hashes[k] + "' >" + dir + "/dom" + n + ".html 2>" +
+               dir + "/browser" + n + ".txt &\n";
   }
   test::shell(command + "wait");
-  std::vector<Image> shots;
+  std::vector<Shot> shots;
   for (size_t k = 0; k < hashes.size(); ++k) {
-    const std::string png = dir + "/shot" + std::to_string(k) + ".png";
-    EXPECT_TRUE(std::filesystem::exists(png))
-        << hashes[k] << ": no screenshot; the browser said:\n"
-        << test::read_file(dir + "/browser" + std::to_string(k) + ".txt");
-    shots.push_back(std::filesystem::exists(png) ? read_png(png) : Image{});
+    const std::string n = std::to_string(k), png = dir + "/shot" + n + ".png";
+    EXPECT_TRUE(std::filesystem::exists(png)) << hashes[k] << ": no screenshot; the browser said:\n"
+                                              << test::read_file(dir + "/browser" + n + ".txt");
+    shots.push_back({std::filesystem::exists(png) ? read_png(png) : Image{},
+                     test::read_file(dir + "/dom" + n + ".html")});
   }
   return shots;
 }
@@ -112,11 +125,17 @@ const int kSceneBottom = static_cast<int>(kSceneShare * kHeight) + 30;  // px, w
 TEST(ViewBrowser, TheRobotIsDrawnAndTheCursorFollowsThePlayback) {
   if (chromium().empty()) GTEST_SKIP() << kNoBrowser;
   const std::string page = page_of("examples/bound_open_loop.lua", 2, "view_browser_bound");
-  // One seeks to 0.5 s; the other starts there and plays at 2x until 1.5 s.
-  const std::vector<Image> shots =
-      screenshots(page, {"t=0.5&play=0", "t=0.5&play=1&speed=2&until=1.5"});
+  // One seeks to 0.5 s (and runs the page's checks of its drawing); the other starts
+  // there and plays at 2x until 1.5 s.
+  const std::vector<Shot> shots =
+      screenshots(page, {"t=0.5&play=0&check=pose", "t=0.5&play=1&speed=2&until=1.5"});
   ASSERT_EQ(shots.size(), 2u);
-  for (const Image& img : shots) {
+  EXPECT_EQ(attribute(shots[1].dom, "data-t"), 1.5) << "the playback did not stop at 1.5 s";
+  // The drawn toes on the ground in stance (data.js's check; the contact gives 2 mm).
+  EXPECT_GT(attribute(shots[0].dom, "data-toe-rows"), 200) << shots[0].dom.substr(0, 400);
+  EXPECT_LT(attribute(shots[0].dom, "data-toe-max-m"), 0.004);
+  for (const Shot& shot : shots) {
+    const Image& img = shot.image;
     ASSERT_EQ(img.width, kWidth);
     // The body, in the side view that follows it: centred, and of the size of a 0.6 m body
     // drawn some 270 px/m (at least a few thousand pixels).
@@ -125,7 +144,7 @@ TEST(ViewBrowser, TheRobotIsDrawnAndTheCursorFollowsThePlayback) {
     EXPECT_NEAR(body.mean_x, kWidth / 2.0, 60);
     EXPECT_EQ(find(img, kBody, kSceneBottom, kHeight).pixels, 0) << "the body outside the scene";
   }
-  const double at_start = cursor_x(shots[0]), after_play = cursor_x(shots[1]);
+  const double at_start = cursor_x(shots[0].image), after_play = cursor_x(shots[1].image);
   ASSERT_FALSE(std::isnan(at_start)) << "no cursor in the plots";
   ASSERT_FALSE(std::isnan(after_play)) << "no cursor in the plots";
   // The plots span the run (2 s) over the window less their margins: 1 s of playback
@@ -136,27 +155,39 @@ TEST(ViewBrowser, TheRobotIsDrawnAndTheCursorFollowsThePlayback) {
   EXPECT_NEAR(at_start, kPlotLeft + 0.25 * (kWidth - kPlotMargins), 0.02 * expected_px);
 }
 
-TEST(ViewBrowser, TheThreeDModelIsDrawnInThreeDAndThePlotsNarrowToAWindow) {
+// The 3D model turning left (examples/turn_left.lua, 10 s, 73 deg of heading): drawn in
+// 3D and from the side, the drawing where the log says the robot is, and the plots
+// narrowed to a window.
+TEST(ViewBrowser, TheThreeDModelIsDrawnWhereItsLogSaysInThreeDAndFromTheSide) {
   if (chromium().empty()) GTEST_SKIP() << kNoBrowser;
-  const std::string page = page_of("examples/bound_3d.lua", 1, "view_browser_3d");
-  // The second also narrows the plots to 0.2 s around the cursor.
-  const std::vector<Image> shots =
-      screenshots(page, {"t=0.8&play=0", "t=0.3&play=0&view=side&window=0.2"});
+  const std::string page = page_of("examples/turn_left.lua", 10, "view_browser_3d");
+  // The first also runs the page's checks of its drawing (data.js); the second narrows
+  // the plots to 0.2 s around the cursor.
+  const std::vector<Shot> shots =
+      screenshots(page, {"t=8&play=0&check=pose", "t=3&play=0&view=side&window=0.2"});
   ASSERT_EQ(shots.size(), 2u);
   // 3D: the lit faces are shades of the body's blue; the side view has it exact.
   long bluish = 0;
   for (int y = 0; y < kSceneBottom; ++y)
-    for (int x = 0; x < shots[0].width; ++x) {
-      const Rgb8 c = shots[0].at(x, y);
+    for (int x = 0; x < shots[0].image.width; ++x) {
+      const Rgb8 c = shots[0].image.at(x, y);
       bluish += c.b > c.r + 50 && c.r < 130 && c.b > 100 && c.g < c.b - 20;
     }
   EXPECT_GT(bluish, 3000);
-  EXPECT_EQ(find(shots[0], kBody, 0, kSceneBottom).pixels < bluish, true);
-  EXPECT_GT(find(shots[1], kBody, 0, kSceneBottom).pixels, 3000);
-  // 0.8 s of 1 s along the whole run; in the middle of the window from 0.2 to 0.4 s.
-  const double plot_px = kWidth - kPlotMargins;
-  EXPECT_NEAR(cursor_x(shots[0]), kPlotLeft + 0.8 * plot_px, 0.02 * plot_px);
-  EXPECT_NEAR(cursor_x(shots[1]), kPlotLeft + 0.5 * plot_px, 0.01 * plot_px);
+  EXPECT_LT(find(shots[0].image, kBody, 0, kSceneBottom).pixels, bluish);
+  EXPECT_GT(find(shots[1].image, kBody, 0, kSceneBottom).pixels, 3000);
+  // In every stance row the drawn toe touches the ground (within the contact's 1 mm
+  // give; a roll drawn the wrong way round puts toes 17 mm off), and the drawn body
+  // heads where it moves (a yaw the wrong way round: 78 deg off on average).
+  const std::string& dom = shots[0].dom;
+  EXPECT_GT(attribute(dom, "data-toe-rows"), 2000) << dom.substr(0, 400);
+  EXPECT_LT(attribute(dom, "data-toe-max-m"), 0.004);
+  EXPECT_GT(attribute(dom, "data-heading-rows"), 1000);
+  EXPECT_LT(attribute(dom, "data-heading-mean-deg"), 5);
+  // 8 s along the whole run; in the middle of the window from 2.9 to 3.1 s.
+  const double plot_px = kWidth - kPlotMargins, end_s = attribute(dom, "data-t-end");
+  EXPECT_NEAR(cursor_x(shots[0].image), kPlotLeft + 8 / end_s * plot_px, 0.02 * plot_px);
+  EXPECT_NEAR(cursor_x(shots[1].image), kPlotLeft + 0.5 * plot_px, 0.01 * plot_px);
 }
 
 }  // namespace

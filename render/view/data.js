@@ -84,10 +84,12 @@ function indexAt(t) {  // last row at or before t
 const deg = Math.PI / 180;
 const v = (name, i, fallback = 0) => (col[name] && col[name][i] != null ? col[name][i] : fallback);
 
-// Body rotation as the engine has it, Ry(yaw) Rz(pitch) Rx(roll) in the engine frame
-// (x forward, y up, z right); returned as a function taking engine-frame vectors.
+// Body rotation as the engine has it, Ry(yaw) Rz(pitch) Rx(-roll) in the engine frame
+// (x forward, y up, z right): engine/physics.cpp reads roll as atan2(r12, r11), which is
+// minus the angle of Rx (the toes' check below, #check=toes, fails with +roll). Returned
+// as a function taking engine-frame vectors.
 function engineRotation(roll, pitch, yaw) {
-  const [cr, sr, cp, sp, cy, sy] = [Math.cos(roll), Math.sin(roll), Math.cos(pitch),
+  const [cr, sr, cp, sp, cy, sy] = [Math.cos(-roll), Math.sin(-roll), Math.cos(pitch),
                                     Math.sin(pitch), Math.cos(yaw), Math.sin(yaw)];
   return ([x, y, z]) => {
     let [a, b, c] = [x, cr * y - sr * z, sr * y + cr * z];   // Rx(roll)
@@ -121,4 +123,40 @@ function poseAt(i) {
     };
   });
   return { pos, world, legs: legPoses };
+}
+
+// The drawing's own checks, read by a test through view.html#check=pose.
+// How far the drawn toes are from the ground in the rows where a leg is in stance (its
+// phase loading or unloading, its toe on the ground): the rows looked at and the largest
+// and mean distance (m) of a toe's bottom from the terrain.
+function toeCheck() {
+  let rows = 0, max_m = 0, sum_m = 0;
+  for (let i = 0; i < N; ++i)
+    for (const lp of poseAt(i).legs) {
+      const contact = lp.leg.c("toe_contact");
+      if (!(lp.phase > 0) || (contact && !contact[i])) continue;
+      const gap_m = Math.abs(lp.toe[2] - lp.leg.toe_m - terrain.height(lp.toe[0]));
+      rows += 1;
+      sum_m += gap_m;
+      max_m = Math.max(max_m, gap_m);
+    }
+  return { rows, max_m, mean_m: rows ? sum_m / rows : 0 };
+}
+
+// How far the drawn body's heading is from the direction it moves in (deg), on average
+// over the rows where it moves faster than 0.3 m/s over the ground: a yaw drawn the
+// wrong way round shows here, and only here.
+function headingCheck() {
+  let rows = 0, sum_deg = 0;
+  for (let i = 1; i + 1 < N; ++i) {
+    const dt = T[i + 1] - T[i - 1], vx = (v("x", i + 1) - v("x", i - 1)) / dt;
+    const vy = (v("y", i + 1) - v("y", i - 1)) / dt;
+    if (Math.hypot(vx, vy) < 0.3) continue;
+    const p = poseAt(i), nose = p.world([1, 0, 0]);
+    const hx = nose[0] - p.pos[0], hy = nose[1] - p.pos[1];
+    const diff = Math.atan2(hx * vy - hy * vx, hx * vx + hy * vy);
+    rows += 1;
+    sum_deg += Math.abs(diff) / deg;
+  }
+  return { rows, mean_deg: rows ? sum_deg / rows : 0 };
 }

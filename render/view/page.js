@@ -88,6 +88,7 @@ function render() {
   ui.play.textContent = state.playing ? "Pause" : "Play";
   // What was drawn and how long it took (ms), for a test or a measurement to read.
   document.body.dataset.t = state.t.toFixed(4);
+  document.body.dataset.tEnd = t1.toFixed(4);
   document.body.dataset.frameMs = (performance.now() - start).toFixed(1);
 }
 
@@ -209,5 +210,13 @@ function describe() {
 
 describe();
 wire();
-readHash();
+const checkPose = new URLSearchParams(location.hash.replace(/^#/, "")).get("check") === "pose";
+readHash();  // (which writes the moment back into the address)
+if (checkPose) {  // data.js's checks of the drawing, for the browser test
+  const c = toeCheck(), h = headingCheck();
+  Object.assign(document.body.dataset, {
+    toeRows: c.rows, toeMaxM: c.max_m.toFixed(5), toeMeanM: c.mean_m.toFixed(5),
+    headingRows: h.rows, headingMeanDeg: h.mean_deg.toFixed(2),
+  });
+}
 document.body.dataset.readyMs = performance.now().toFixed(0);  // from the page's start
