@@ -184,8 +184,9 @@ std::string view_page(const std::string& dir, const ViewOptions& options) {
 }
 
 std::string write_view(const std::string& dir, const ViewOptions& options) {
+  if (!std::filesystem::is_directory(dir)) throw Error(dir + ": no such folder");
+  OutputDir out(dir);  // first, so that the page is read from files no run is replacing
   const std::string page = view_page(dir, options);
-  OutputDir out(dir);
   write_text_file(out.partial("view.html"), page);
   out.commit();
   return dir + "/view.html";

@@ -2,7 +2,10 @@
 // nothing from elsewhere, and `scoutsim view` / `run --view` with their errors.
 #include "render/view_page.h"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include "engine/error.h"
 #include "tests/test_util.h"
@@ -97,6 +100,21 @@ TEST(ViewCli, WritesTheViewBesideTheRun) {
   EXPECT_TRUE(has(r, "view: " + bound_dir() + "/view.html")) << r.out;
   EXPECT_EQ(test::read_file(bound_dir() + "/view.html"), view_page(bound_dir()));
   EXPECT_FALSE(std::filesystem::exists(bound_dir() + "/view.html.partial"));
+}
+
+TEST(ViewCli, AFolderARunIsWritingToIsRefused) {
+  const std::string dir = test::temp_dir("view_cli_locked");
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy(bound_dir() + "/log.csv", dir + "/log.csv");
+  std::filesystem::copy(bound_dir() + "/model.json", dir + "/model.json");
+  const int fd = ::open((dir + "/.scoutsim.lock").c_str(), O_CREAT | O_RDWR, 0644);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);  // as a run holds it
+  const test::CliResult r = scoutsim("view " + dir);
+  ::close(fd);
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_TRUE(has(r, "another scoutsim run is writing to " + dir)) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/view.html"));
+  EXPECT_EQ(scoutsim("view " + dir).code, 0) << "once the run is over";
 }
 
 TEST(ViewCli, RunWithViewWritesItAtTheEnd) {
