@@ -135,6 +135,10 @@ TEST(ViewCli, BadFoldersAndLogsAreOneLineNamingTheFile) {
   std::filesystem::copy(bound_dir() + "/model.json", cut + "/model.json");
   const std::string log = test::read_file(bound_dir() + "/log.csv");
   test::write_file(cut + "/log.csv", log.substr(0, log.size() / 2));
+  const std::string other = test::temp_dir("view_cli_other_model");  // legs the log lacks
+  std::filesystem::create_directories(other);
+  std::filesystem::copy(bound_dir() + "/log.csv", other + "/log.csv");
+  test::write_file(other + "/model.json", "{\"legs\": [{\"name\": \"ghost\"}]}");
   const std::string no_model = test::temp_dir("view_cli_no_model");
   std::filesystem::create_directories(no_model);
   std::filesystem::copy(bound_dir() + "/log.csv", no_model + "/log.csv");
@@ -145,6 +149,7 @@ TEST(ViewCli, BadFoldersAndLogsAreOneLineNamingTheFile) {
       {"view " + empty, empty + "/log.csv: not found"},
       {"view " + no_model, no_model + "/model.json: not found"},
       {"view " + cut, cut + "/log.csv:"},
+      {"view " + other, other + "/log.csv: no column 'ghost_hip_deg'"},
   };
   for (const auto& c : cases) {
     const test::CliResult r = scoutsim(c.args);

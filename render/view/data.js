@@ -4,6 +4,14 @@
 // libraries. Frames: log frame (x forward, y left, z up, metres).
 "use strict";
 
+// A script error shows on the page, not only in the browser's console.
+window.addEventListener("error", (e) => {
+  const box = document.createElement("div");
+  box.id = "error";
+  box.textContent = `The replay page failed: ${e.message} (${e.filename || "view.html"}:${e.lineno})`;
+  document.body.prepend(box);
+});
+
 // ---- colours (the browser test looks for the body's and the cursor's) -----------------
 const COLOUR = {
   body: "#4682b4",  // steel blue, the body in the side view
@@ -29,7 +37,11 @@ const PHASE = { flight: 0, loading: 1, unloading: 2 };
 // ---- the run's data ---------------------------------------------------------------------
 function readJson(id) {
   const el = document.getElementById(id);
-  return el ? JSON.parse(el.textContent) : null;
+  try {
+    return el ? JSON.parse(el.textContent) : null;
+  } catch (e) {
+    throw new Error(`the page's ${id} is not JSON (${e.message})`);
+  }
 }
 
 const model = readJson("model-json");
