@@ -103,7 +103,7 @@ function drawPanel(ctx, box) {
   ctx.fillStyle = "#444";
   ctx.font = "11px sans-serif";
   ctx.textAlign = "right";
-  const step = niceStep(hi - lo, Math.max(3, Math.min(5, Math.floor(box.h / 18))));
+  const step = niceStep(hi - lo, Math.max(3, Math.min(6, Math.floor(box.h / 14))));
   for (let g = Math.ceil(lo / step) * step; g <= hi; g += step) {
     const gy = Math.round(y(g)) + 0.5;
     line(ctx, [box.x, gy], [box.x + box.w, gy], 1, Math.abs(g) < step / 1e6 ? "#999" : "#eee");
