@@ -155,6 +155,55 @@ TEST(ViewBrowser, TheRobotIsDrawnAndTheCursorFollowsThePlayback) {
   EXPECT_NEAR(at_start, kPlotLeft + 0.25 * (kWidth - kPlotMargins), 0.02 * expected_px);
 }
 
+// The controls, driven by the events a user's clicks and keys send: the scrub bar moved
+// to 1 s; at half speed, play for 0.4 s and pause; the space bar plays 0.2 s more. The
+// page is the test's copy of view.html with a script added that does this (in the
+// browser's virtual time, which the timers of the playback follow).
+TEST(ViewBrowser, TheScrubBarPlayPauseSpeedAndSpaceBar) {
+  if (chromium().empty()) GTEST_SKIP() << kNoBrowser;
+  const std::string page = page_of("examples/bound_open_loop.lua", 2, "view_browser_controls");
+  const std::string script = R"(<script>
+(async () => {
+  const wait = (ms) => new Promise((done) => setTimeout(done, ms));
+  const times = [];
+  ui.scrub.value = "1";
+  ui.scrub.dispatchEvent(new Event("input"));
+  times.push(state.t);
+  ui.speed.value = "0.5";
+  ui.speed.dispatchEvent(new Event("change"));
+  ui.play.click();
+  await wait(400);
+  ui.play.click();
+  times.push(state.t);
+  const space = () => window.dispatchEvent(new KeyboardEvent("keydown", { key: " " }));
+  space();
+  await wait(400);
+  space();
+  times.push(state.t);
+  document.body.dataset.controls = times.map((t) => t.toFixed(4)).join(" ");
+  document.body.dataset.playing = String(state.playing);
+})();
+</script></body>)";
+  std::string html = test::read_file(page);
+  html.replace(html.rfind("</body>"), 7, script);
+  const std::string copy = std::filesystem::path(page).replace_filename("controls.html").string();
+  test::write_file(copy, html);
+  const std::vector<Shot> shots = screenshots(copy, {"t=0&play=0"});
+  ASSERT_EQ(shots.size(), 1u);
+  const std::string& dom = shots[0].dom;
+  const size_t at = dom.find("data-controls=\"");
+  ASSERT_NE(at, std::string::npos) << dom.substr(0, 600);
+  std::istringstream times(dom.substr(at + 15));
+  double scrubbed = 0, paused = 0, spaced = 0;
+  times >> scrubbed >> paused >> spaced;
+  EXPECT_DOUBLE_EQ(scrubbed, 1.0);
+  // 0.4 s at half speed is 0.2 s of the run (a 16 ms frame either way).
+  EXPECT_NEAR(paused - scrubbed, 0.2, 0.02);
+  EXPECT_NEAR(spaced - paused, 0.2, 0.02);
+  EXPECT_NE(dom.find("data-playing=\"false\""), std::string::npos);
+  EXPECT_TRUE(find(shots[0].image, kBody, 0, kSceneBottom).pixels > 3000);
+}
+
 // The 3D model turning left (examples/turn_left.lua, 10 s, 73 deg of heading): drawn in
 // 3D and from the side, the drawing where the log says the robot is, and the plots
 // narrowed to a window.

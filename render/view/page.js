@@ -149,7 +149,11 @@ function wire() {
   ui.plots.style.minHeight = `${plotsMinHeight(panels().length)}px`;
   ui.scrub.min = String(t0);
   ui.scrub.max = String(t1);
-  ui.play.onclick = () => setPlaying(!state.playing);
+  ui.play.onclick = () => {
+    if (!state.playing && state.t >= t1) seek(t0);  // at the end: play again from the start
+    setPlaying(!state.playing);
+    ui.play.blur();  // so that the space bar is the page's, not a second click
+  };
   ui.scrub.oninput = () => { state.until = null; seek(parseFloat(ui.scrub.value)); };
   ui.scrub.onchange = () => { if (!state.playing) shareMoment(); };
   ui.speed.onchange = () => { state.speed = parseFloat(ui.speed.value); };
@@ -159,8 +163,9 @@ function wire() {
   window.addEventListener("hashchange", readHash);
   window.addEventListener("resize", render);
   window.addEventListener("keydown", (e) => {
-    if (e.target.tagName === "SELECT") return;
-    if (e.key === " ") { e.preventDefault(); setPlaying(!state.playing); }
+    // The controls keep their own keys (arrows move the scrub bar, a space clicks).
+    if (["SELECT", "INPUT", "BUTTON"].includes(e.target.tagName)) return;
+    if (e.key === " ") { e.preventDefault(); ui.play.onclick(); }
     if (e.key === "ArrowRight" || e.key === "ArrowLeft") {
       e.preventDefault();
       seek(state.t + (e.key === "ArrowRight" ? 0.01 : -0.01));
