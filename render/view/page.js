@@ -12,7 +12,7 @@ const ui = {
   mode: document.getElementById("mode"),
   window: document.getElementById("window"),
 };
-const state = { t: t0, playing: false, speed: 1, until: null, mode: is3d ? "3d" : "side", last: 0 };
+const state = { t: t0, playing: false, speed: 1, until: null, mode: is3d ? "3d" : "side", last: 0, timer: 0 };
 let plotCache = null, plotGeometry = null;
 
 function drawPlots() {
@@ -100,9 +100,11 @@ function seek(t) {
 function setPlaying(on) {
   state.playing = on && state.t < t1;
   state.last = performance.now();
+  clearTimeout(state.timer);  // one playback loop, however often this is called
+  if (state.until != null && !(state.until > state.t)) state.until = null;  // behind: ignored
   if (!state.playing) shareMoment();
   render();
-  if (state.playing) setTimeout(frame, 16);
+  if (state.playing) state.timer = setTimeout(frame, 16);
 }
 
 // Playback by timers, not animation frames: headless browsers and hidden tabs run them too.
@@ -114,7 +116,7 @@ function frame() {
   const stop = state.until != null ? Math.min(state.until, t1) : t1;
   if (t >= stop) { t = stop; state.playing = false; state.until = null; }
   seek(t);
-  if (state.playing) setTimeout(frame, 16); else setPlaying(false);
+  if (state.playing) state.timer = setTimeout(frame, 16); else setPlaying(false);
 }
 
 // view.html#t=2.5&play=0&speed=1&view=side&window=2&until=4
