@@ -9,7 +9,13 @@ function(scout_test name)
     SCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SCOUT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     SCOUTSIM_BIN="$<TARGET_FILE:scoutsim>")
-  gtest_discover_tests(${name}_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 30)
+  # The browser tests start two Chromiums each: one such test at a time.
+  set(_properties "")
+  if(name STREQUAL "view_browser")
+    set(_properties PROPERTIES RESOURCE_LOCK browser)
+  endif()
+  gtest_discover_tests(${name}_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 30
+                       ${_properties})
 endfunction()
 
 file(GLOB _test_sources RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
@@ -18,8 +24,8 @@ foreach(src ${_test_sources})
   scout_test(${name})
 endforeach()
 
-# The offscreen-frame and plot tests read PNG files with the render library.
-foreach(name render plot)
+# The offscreen-frame, plot and view tests use the render library (PNG files, the page).
+foreach(name render plot log_table model_json view_page view_browser)
   if(TARGET ${name}_test)
     target_link_libraries(${name}_test PRIVATE scoutsim_render)
   endif()
