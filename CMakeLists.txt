@@ -23,8 +23,11 @@ set(SCOUTSIM_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 add_library(scoutsim_engine STATIC
   engine/error.cpp
   engine/model.cpp
+  engine/model_fields.cpp
+  engine/reference_text.cpp
   engine/param.cpp
   engine/scenario.cpp
+  engine/scenario_fields.cpp
   engine/motor.cpp
   engine/slip.cpp
   engine/slip_detect.cpp
@@ -64,7 +67,7 @@ target_compile_definitions(scoutsim_bindings PRIVATE SCOUTSIM_DATA_DIR="${SCOUTS
 add_subdirectory(render)
 
 # ---- command line -----------------------------------------------------------------
-add_executable(scoutsim app/main.cpp app/cli.cpp app/usage.cpp)
+add_executable(scoutsim app/main.cpp app/cli.cpp app/usage.cpp app/reference.cpp)
 target_link_libraries(scoutsim PRIVATE scoutsim_bindings scoutsim_render)
 
 # ---- tests ------------------------------------------------------------------------

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "app/reference.h"
 #include "app/usage.h"
 #include "bindings/lua_controller.h"
 #include "bindings/model_loader.h"
@@ -411,6 +412,10 @@ int cli_main(const std::vector<std::string>& args) {
   try {
     if (!args.empty() && args[0] == "plot") return cmd_plot({args.begin() + 1, args.end()});
     if (args.size() >= 2 && args[0] == "help" && args[1] == "plot") return cmd_plot({"--help"});
+    if (!args.empty() && args[0] == "reference")
+      return cmd_reference({args.begin() + 1, args.end()});
+    if (args.size() >= 2 && args[0] == "help" && args[1] == "reference")
+      return cmd_reference({"--help"});
     o = parse(args);
     if (o.command == "help" || o.command == "--help" || o.command == "-h") {
       const std::string topic = o.scenario;

@@ -8,6 +8,7 @@
 #include "bindings/lua_state.h"
 #include "bindings/lua_table.h"
 #include "engine/error.h"
+#include "engine/scenario_fields.h"
 
 namespace fs = std::filesystem;
 
@@ -62,6 +63,14 @@ void read_settings(lua::Table t, const std::string& prefix, Scenario& s) {
   }
 }
 
+// Refuses a key the reference does not list (engine/scenario_fields.h) as it refuses
+// one nobody read, so the loader and docs/scenario_reference.md cannot drift apart.
+void reject_undocumented(const lua::Table& t, const std::string& section) {
+  for (const std::string& key : t.keys())
+    if (!documented_scenario_field(section, key)) t.fail(key, "is not a known field (misspelt?)");
+  t.reject_unknown();
+}
+
 void read_initial(lua::Table t, Scenario& s) {
   InitialPose& p = s.sim.initial;
   p.x_m = t.number_or("x_m", 0.0);
@@ -78,7 +87,7 @@ void read_initial(lua::Table t, Scenario& s) {
     lua::Table hips = t.table("hip_deg");
     for (const std::string& leg : hips.keys()) s.initial_hip_deg[leg] = hips.number(leg);
   }
-  t.reject_unknown();
+  reject_undocumented(t, "initial");
 }
 
 void read_events(lua::Table t, Scenario& s) {
@@ -94,7 +103,7 @@ void read_events(lua::Table t, Scenario& s) {
       if (!set_scenario_value(scratch, name, ev.value, error)) set.fail(name, error);
       s.events.push_back(ev);
     }
-    e.reject_unknown();
+    reject_undocumented(e, "events[i]");
   }
   std::stable_sort(s.events.begin(), s.events.end(),
                    [](const ScenarioEvent& a, const ScenarioEvent& b) { return a.t_s < b.t_s; });
@@ -117,7 +126,7 @@ void read_final_posture(lua::Table t, PostureCheck& c) {
     for (const std::string& leg : hips.keys()) c.hip_deg.emplace_back(leg, hips.number(leg));
   }
   if (t.has("body_contact")) c.body_contact = t.flag_or("body_contact", false) ? 1 : 0;
-  t.reject_unknown();
+  reject_undocumented(t, "final_posture");
 }
 
 }  // namespace
@@ -185,9 +194,9 @@ Scenario load_scenario(const std::string& path) {
   }
   if (root.has("events")) read_events(root.table("events"), s);
   if (root.has("final_posture")) read_final_posture(root.table("final_posture"), s.final_posture);
-  root.push("description");
-  lua_pop(lua.L(), 1);
-  root.reject_unknown();
+  s.description = root.text_or("description", "");
+  s.figure = root.text_or("figure", "");
+  reject_undocumented(root, "");
   return s;
 }
 

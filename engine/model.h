@@ -15,9 +15,10 @@ namespace scout {
 // the downward vertical, positive when the toe is ahead of the hip.
 
 struct BodyModel {
-  double mass_kg = 0;            // kg
-  Eigen::Vector3d inertia_kgm2;  // kg m^2, principal moments about x (roll), y (yaw), z (pitch)
-  Eigen::Vector3d size_m;        // m, box: length (x), height (y), width (z)
+  double mass_kg = 0;  // kg
+  // kg m^2, principal moments about x (roll), y (yaw), z (pitch)
+  Eigen::Vector3d inertia_kgm2 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  // m, box: length (x), height (y), width (z)
 };
 
 struct SegmentModel {
@@ -65,9 +66,9 @@ struct LegSensorModel {
 
 struct LegModel {
   std::string name;
-  Eigen::Vector3d hip_m;  // m, hip position in the body frame
-  SegmentModel upper;     // rotates with the hip
-  SegmentModel lower;     // slides in the upper leg, carries the toe
+  Eigen::Vector3d hip_m = Eigen::Vector3d::Zero();  // m, hip position in the body frame
+  SegmentModel upper;                               // rotates with the hip
+  SegmentModel lower;                               // slides in the upper leg, carries the toe
   SpringModel spring;
   ToeModel toe;
   MotorModel motor;
@@ -76,8 +77,8 @@ struct LegModel {
 };
 
 struct ContactModel {
-  double stiffness_npm = 0;  // N/m, ground contact stiffness
-  double body_friction = 0;  // friction of the body on the ground
+  double stiffness_npm = 0;    // N/m, ground contact stiffness
+  double body_friction = 0.6;  // friction of the body on the ground
 };
 
 // Two legs that a controller may read and command as one, like the planar model's

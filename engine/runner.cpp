@@ -156,6 +156,8 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
   TimedController controller(user_controller);
   Summary summary;
   summary.scenario = sc.source;
+  summary.description = sc.description;
+  summary.figure = sc.figure;
   summary.model = sc.model_path;
   summary.controller = sc.controller_path;
   summary.physics_dt_s = sc.sim.physics_dt_s;

@@ -21,6 +21,8 @@ struct ScenarioEvent {
 
 struct Scenario {
   std::string source;           // the scenario file, for messages
+  std::string description;      // one line for the reader (may be empty)
+  std::string figure;           // the thesis figure it reproduces ("2-17"), or empty
   std::string model_path;       // resolved path of the model file
   std::string controller_path;  // resolved path of the controller script
   double duration_s = 10;       // s

@@ -183,6 +183,8 @@ std::string summary_json(const Summary& s) {
   std::ostringstream o;
   o << "{\n";
   o << "  \"scenario\": " << json_string(s.scenario) << ",\n";
+  o << "  \"description\": " << json_string(s.description) << ",\n";
+  o << "  \"figure\": " << json_string(s.figure) << ",\n";
   o << "  \"model\": " << json_string(s.model) << ",\n";
   o << "  \"controller\": " << json_string(s.controller) << ",\n";
   o << "  \"sim_time_s\": " << json_number(s.sim_time_s) << ",\n";

@@ -38,6 +38,7 @@ struct LegSummary {
 
 struct Summary {
   std::string scenario, model, controller;
+  std::string description, figure;      // the scenario's, for plot titles (may be empty)
   double sim_time_s = 0;                // s, simulated
   double wall_time_s = 0;               // s
   double real_time_factor = 0;          // simulated / wall

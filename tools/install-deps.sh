@@ -9,6 +9,7 @@ packages=(
   libosmesa6-dev libpng-dev            # offscreen frames
   ffmpeg                               # --video (and its test)
   python3 python3-matplotlib python3-numpy              # plots (tools/plot.py)
+  lua-check                            # luacheck over scripts/ and examples/ (a test)
 )
 
 missing=()

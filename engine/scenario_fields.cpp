@@ -1,0 +1,231 @@
+#include "engine/scenario_fields.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "engine/reference_text.h"
+
+namespace scout {
+
+namespace {
+
+using Slot = SettingSlot;
+constexpr const char* kInRange = "a number in range";
+constexpr const char* kFlag = "true or false";
+
+Setting flag(const char* name, Slot (*at)(Scenario&), const char* doc) {
+  return {name, "", at, kFlag, doc};
+}
+
+std::vector<Setting> make_settings() {
+  const double control_dt_s = SimConfig{}.control_dt_s;
+  std::vector<Setting> s = {
+      {"duration_s", "s", [](Scenario& c) -> Slot { return &c.duration_s; },
+       "a number of seconds above 0, at most 1e6 (11.6 simulated days)", "simulated time", 0, false,
+       kMaxDuration_s},
+      // Below 1e-5 s a run is a hang in all but name; above the control period the
+      // controller would skip steps.
+      {"physics_dt_s", "s", [](Scenario& c) -> Slot { return &c.sim.physics_dt_s; },
+       "a number of seconds from 1e-05 to the control period (0.001)",
+       "physics step; must divide the 1 ms control period (docs/model.md: the dt study)",
+       kMinPhysicsDt_s, true, control_dt_s},
+      {"log_rate_hz", "Hz", [](Scenario& c) -> Slot { return &c.log_rate_hz; }, "a number > 0",
+       "log.csv rows per simulated second (at most one per control tick)", 0},
+      {"seed", "", [](Scenario& c) -> Slot { return &c.seed; }, "a whole number from 0 to 9e15",
+       "seeds the controller's `math.random`", 0, true, 9e15, true},
+      {"friction", "", [](Scenario& c) -> Slot { return &c.sim.ground_friction; }, "a number >= 0",
+       "ground friction coefficient", 0, true, std::numeric_limits<double>::infinity(), false,
+       false, nullptr, "the toes' own"},
+      flag(
+          "native.motor_model", [](Scenario& c) -> Slot { return &c.sim.native.motor_model; },
+          "bring hip torques into the motor's torque-speed region (§2.4.3)"),
+      flag(
+          "native.slip_prevention",
+          [](Scenario& c) -> Slot { return &c.sim.native.slip_prevention; },
+          "clip stance torques to the friction cone (eqs. 2-19, 2-25)"),
+      {"native.slip_safety", "", [](Scenario& c) -> Slot { return &c.sim.native.slip_safety; },
+       kInRange, "factor on the friction coefficient slip prevention assumes", 0, false, 1},
+      {"native.slip_friction", "", [](Scenario& c) -> Slot { return &c.sim.native.slip_friction; },
+       kInRange, "friction coefficient slip prevention assumes", 0, true, 1e9, false, false,
+       nullptr, "the ground's"},
+      {"native.slip_detection", "",
+       [](Scenario& c) -> Slot { return &c.sim.native.slip_detect.method; },
+       "off, hip_rate or acceleration", "which slip detector triggers recovery (docs/sensors.md)"},
+      flag(
+          "native.slip_recovery",
+          [](Scenario& c) -> Slot { return &c.sim.native.slip_detect.recovery; },
+          "apply eq. 2-31 while a slip is detected"),
+      {"native.hip_accel_threshold_radps2", "rad/s²",
+       [](Scenario& c) -> Slot { return &c.sim.native.slip_detect.hip_accel_threshold_radps2; },
+       kInRange, "hip acceleration that detects a slip (method hip_rate)", 0, false, 1e9},
+      {"native.accel_threshold_mps2", "m/s²",
+       [](Scenario& c) -> Slot { return &c.sim.native.slip_detect.accel_threshold_mps2; }, kInRange,
+       "|a_geo - a_newton| that detects a slip (method acceleration)", 0, false, 1e9},
+      {"native.dynamic_friction_ratio", "",
+       [](Scenario& c) -> Slot { return &c.sim.native.slip_detect.dynamic_friction_ratio; },
+       kInRange, "dynamic over static friction, for recovery", 0, false, 1},
+      flag(
+          "native.sensor_model", [](Scenario& c) -> Slot { return &c.sim.native.sensor_model; },
+          "controllers and native functions read modelled sensors (docs/sensors.md)"),
+      {"native.sensor_seed", "", [](Scenario& c) -> Slot { return &c.sim.native.sensor_seed; },
+       kInRange, "seed of the sensor noise", 0, false, 4e9},
+      {"initial.vx_mps", "m/s", [](Scenario& c) -> Slot { return &c.sim.initial.vx_mps; },
+       "a number", "forward speed at the start"},
+      {"initial.height_m", "m", [](Scenario& c) -> Slot { return &c.sim.initial.height_m; },
+       "a number > 0 and at most 100 (m)", "body centre above the ground at the start", 0, false,
+       kMaxStartHeight_m, false, false, "a number", "the toes 1 cm above the ground"},
+      {"initial.pitch_deg", "deg", [](Scenario& c) -> Slot { return &c.sim.initial.pitch_rad; },
+       "a number", "pitch at the start, nose up positive", -std::numeric_limits<double>::infinity(),
+       false, std::numeric_limits<double>::infinity(), false, true},
+      flag(
+          "failure.detect", [](Scenario& c) -> Slot { return &c.failure.detect; },
+          "look for gait failures (a torso contact always counts; docs/scenarios.md)"),
+      {"failure.stop_after_s", "s", [](Scenario& c) -> Slot { return &c.failure.stop_after_s; },
+       "a number of seconds (< 0: run to the end)", "the run goes on this long after a failure"},
+      {"failure.pitch_limit_deg", "deg",
+       [](Scenario& c) -> Slot { return &c.failure.pitch_limit_deg; },
+       "a number of degrees up to 180 (< 0: the model's own bound)", "|pitch| that is a failure",
+       -std::numeric_limits<double>::infinity(), false, 180, false, false, nullptr,
+       "the model's own"},
+      {"failure.behind_deg", "deg", [](Scenario& c) -> Slot { return &c.failure.behind_deg; },
+       "a number of degrees from 0 to 90", "a touchdown further behind the vertical is a failure",
+       0, true, 90},
+      {"failure.stub_s", "s", [](Scenario& c) -> Slot { return &c.failure.stub_s; },
+       "a number of seconds above 0, at most 10",
+       "a toe strike in forward swing this long is a stub", 0, false, 10},
+      {"failure.drag_s", "s", [](Scenario& c) -> Slot { return &c.failure.drag_s; },
+       "a number of seconds above 0, at most 10", "a toe dragged from lift-off this long is a stub",
+       0, false, 10},
+  };
+  return s;
+}
+
+const std::vector<FileField> kFileFields = {
+    {"model", "string", "", true, "", "",
+     "the model file: next to the scenario, in the working "
+     "directory or in the data directory",
+     "\"models/hopper.lua\""},
+    {"controller", "string", "", true, "", "", "the controller script, found the same way",
+     "\"scripts/stand.lua\""},
+    {"description", "string", "", false, "", "", "one line for the reader and the summary",
+     "\"every field\""},
+    {"figure", "string", "", false, "", "",
+     "the thesis figure this scenario reproduces (`\"2-17\"`); plot titles cite it", "\"2-17\""},
+    {"native", "table", "", false, "{}", "", "the native functions' settings, `native.*` below",
+     nullptr},
+    {"initial", "table", "", false, "{}", "", "the start", nullptr},
+    {"initial.x_m", "number", "m", false, "0", "", "forward position at the start", "0"},
+    {"initial.vy_mps", "number", "m/s", false, "0", "", "vertical speed at the start", "0"},
+    {"initial.hip_deg", "table", "deg", false, "0 for every leg", "",
+     "`{ <leg or pair> = deg }`: hip angles at the start", "{ leg = 0 }"},
+    {"failure", "table", "", false, "{}", "", "when the gait has failed, `failure.*` below",
+     nullptr},
+    {"params", "table", "", false, "{}", "",
+     "`{ <name> = number, true/false or string }`: handed to the controller; `--set NAME=VALUE`",
+     nullptr},
+    {"events", "list of tables", "", false, "{}", "", "timed changes, applied in time order",
+     "{ { t_s = 0.05, set = { [\"native.motor_model\"] = true } } }"},
+    {"events[i].t_s", "number", "s", true, "", "≥ 0", "when the change happens", nullptr},
+    {"events[i].set", "table", "", true, "", "",
+     "`{ <name> = value }`: a parameter, a `native.*` setting or `friction`", nullptr},
+    {"final_posture", "table", "", false, "", "",
+     "where a sequence (standing up, sitting down) must end; summary.json says whether it did",
+     nullptr},
+    {"final_posture.height_m", "number", "m", true, "", "", "body centre height at the end",
+     "0.45"},
+    {"final_posture.height_tol_m", "number", "m", false, "0.01", "> 0", "tolerance", "0.2"},
+    {"final_posture.pitch_deg", "number", "deg", false, "0", "", "pitch at the end", "0"},
+    {"final_posture.pitch_tol_deg", "number", "deg", false, "3", "> 0", "tolerance", "3"},
+    {"final_posture.roll_tol_deg", "number", "deg", false, "3", "> 0", "|roll| at the end", "3"},
+    {"final_posture.hip_deg", "table", "deg", false, "", "",
+     "`{ <leg or pair> = deg }`: hip angles at the end", "{ leg = 0 }"},
+    {"final_posture.hip_tol_deg", "number", "deg", false, "5", "> 0", "tolerance", "5"},
+    {"final_posture.body_contact", "true/false", "", false, "either", "",
+     "whether the body rests on the ground at the end", "false"},
+};
+
+std::string bounds_text(const Setting& s) {
+  std::string out;
+  if (std::isfinite(s.lo)) out = (s.lo_included ? "≥ " : "> ") + reference_number(s.lo);
+  if (std::isfinite(s.hi)) out += (out.empty() ? "≤ " : ", ≤ ") + reference_number(s.hi);
+  return out;
+}
+
+std::string type_text(const Setting& s, const SettingSlot& slot) {
+  if (std::holds_alternative<bool*>(slot)) return "true/false";
+  if (std::holds_alternative<SlipMethod*>(slot)) return "`off`, `hip_rate` or `acceleration`";
+  return s.whole ? "whole number" : "number";
+}
+
+std::string default_text(const Setting& s) {
+  if (s.default_note) return s.default_note;
+  Scenario fresh;
+  const SettingSlot slot = s.at(fresh);
+  if (auto b = std::get_if<bool*>(&slot)) return **b ? "`true`" : "`false`";
+  if (auto m = std::get_if<SlipMethod*>(&slot))
+    return std::string("`") + slip_method_name(**m) + "`";
+  const double v = *std::get<double*>(slot);
+  return "`" + reference_number(s.degrees ? v * 180 / M_PI : v) + "`";
+}
+
+std::string section_of(const std::string& path) {
+  const size_t dot = path.rfind('.');
+  return dot == std::string::npos ? "" : path.substr(0, dot);
+}
+
+}  // namespace
+
+const std::vector<Setting>& scenario_settings() {
+  static const std::vector<Setting> settings = make_settings();
+  return settings;
+}
+
+const Setting* find_setting(const std::string& name) {
+  for (const Setting& s : scenario_settings())
+    if (name == s.name) return &s;
+  return nullptr;
+}
+
+const std::vector<FileField>& scenario_file_fields() { return kFileFields; }
+
+bool documented_scenario_field(const std::string& section, const std::string& key) {
+  const std::string path = section.empty() ? key : section + "." + key;
+  if (find_setting(path)) return true;
+  for (const FileField& f : kFileFields)
+    if (path == f.path) return true;
+  return false;
+}
+
+std::string scenario_reference_markdown() {
+  std::ostringstream o;
+  o << "# Scenario file reference\n\n"
+    << "Generated by `scoutsim reference scenario` from the tables the scenario loader and\n"
+    << "`--set` read with (engine/scenario_fields.cpp); a test fails when this file and the\n"
+    << "tables differ. How scenarios are written and what a run writes: docs/scenarios.md.\n\n"
+    << "A field not marked required may be left out: it takes the default. A field this\n"
+    << "reference does not list is an error. `native.slip_safety` is `slip_safety` in the\n"
+    << "file's `native` table; `events[i]` is each entry of `events`.\n\n"
+    << "## Settings\n\n"
+    << "These may also be changed by `--set NAME=VALUE` and (the `native.*` ones, `friction`)\n"
+    << "by a timed event.\n\n"
+    << "| field | type | unit | default | bounds | meaning |\n"
+    << "|---|---|---|---|---|---|\n";
+  for (const Setting& s : scenario_settings()) {
+    Scenario fresh;
+    o << "| `" << s.name << "` | " << type_text(s, s.at(fresh)) << " | " << s.unit << " | "
+      << default_text(s) << " | " << bounds_text(s) << " | " << table_cell(s.doc) << " |\n";
+  }
+  o << "\n## The rest of the file\n\n"
+    << "| field | type | unit | required | default | bounds | meaning |\n"
+    << "|---|---|---|---|---|---|---|\n";
+  for (const FileField& f : kFileFields) {
+    const std::string section = section_of(f.path);
+    o << "| `" << f.path << "` | " << f.type << " | " << f.unit << " | "
+      << (f.required ? (section.empty() ? "yes" : "yes, in its table") : "") << " | " << f.fallback
+      << " | " << f.bounds << " | " << table_cell(f.doc) << " |\n";
+  }
+  return o.str();
+}
+
+}  // namespace scout
