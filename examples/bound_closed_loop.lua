@@ -13,6 +13,7 @@
 local stage = { ["native.motor_model"] = true, ["native.slip_prevention"] = true, friction = 0.45 }
 return {
   description = "Closed-loop bound C2 with slip prevention and the motor model (Figs. 2-24, 2-25)",
+  figure = "2-24, 2-25",  -- the thesis figure it reproduces (cited in plot titles)
   model = "models/scout2_planar.lua",
   controller = "scripts/bound_closed_loop.lua",
   duration_s = 12,

@@ -4,5 +4,6 @@
 -- times what the motor can do. Starts as C1 (examples/bound_closed_loop.lua).
 local s = base("bound_closed_loop.lua")
 s.description = "Closed-loop bound C2, ideal actuators and ground (Fig. 2-20)"
+s.figure = "2-20"
 s.events[1].set = { ["native.motor_model"] = false, ["native.slip_prevention"] = false, friction = 1.5 }
 return s

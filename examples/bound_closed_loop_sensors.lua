@@ -4,6 +4,7 @@
 -- robot keeps running, but unsteadily.
 local s = base("bound_closed_loop.lua")
 s.description = "Closed-loop bound C2 with the sensor model (Fig. 3-12)"
+s.figure = "3-12"
 s.native.sensor_model = true
 s.native.sensor_seed = 1
 return s

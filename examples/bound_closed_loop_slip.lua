@@ -4,5 +4,6 @@
 -- (examples/bound_closed_loop.lua).
 local s = base("bound_closed_loop.lua")
 s.description = "Closed-loop bound C2 with slip prevention (Figs. 2-22, 2-23)"
+s.figure = "2-22, 2-23"
 s.events[1].set = { ["native.motor_model"] = false, ["native.slip_prevention"] = true }
 return s

@@ -4,6 +4,7 @@
 -- (thesis: 1.2 m/s, pitch amplitude 6.5 deg, period 0.29 s).
 return {
   description = "Open-loop bound, C1 (Fig. 2-17)",
+  figure = "2-17",  -- the thesis figure it reproduces (cited in plot titles)
   model = "models/scout2_planar.lua",
   controller = "scripts/bound_open_loop.lua",
   duration_s = 10,

@@ -6,6 +6,7 @@
 -- stance is sensed and no torque is applied).
 local s = base("bound_open_loop.lua")
 s.description = "Open-loop bound with fixed hip touchdown angles (Fig. 2-18)"
+s.figure = "2-18"
 s.initial = { vx_mps = 0.5, hip_deg = { front = 25, back = 20 } }
 s.params.angle_mode = "hip"
 s.params.touchdown_front_deg, s.params.touchdown_back_deg = 25, 20

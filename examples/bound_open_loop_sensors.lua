@@ -5,6 +5,7 @@
 -- controller needs no speed signal.
 local s = base("bound_open_loop.lua")
 s.description = "Open-loop bound C1 with the sensor model (Fig. 3-4)"
+s.figure = "3-4"
 s.native.sensor_model = true
 s.native.sensor_seed = 1
 return s

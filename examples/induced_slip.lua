@@ -14,6 +14,7 @@ local kick_off = { stance_override_nm = 0, ["native.slip_prevention"] = true,
                    ["native.motor_model"] = true }
 return {
   description = "Induced slip, detection and recovery (Fig. 2-16)",
+  figure = "2-16",  -- the thesis figure it reproduces (cited in plot titles)
   model = "models/scout2_planar.lua",
   controller = "scripts/bound_open_loop.lua",
   duration_s = 10,

@@ -6,6 +6,7 @@
 -- about five steps.
 local s = base("bound_closed_loop.lua")
 s.description = "Closed-loop bound with a jump at t = 5 s (Fig. 2-29)"
+s.figure = "2-29"
 s.params.jump_at_s = 5
 s.params.jump_offset_front_m, s.params.jump_offset_back_m = 0.09, 0.05
 s.params.jump_torque_front_nm, s.params.jump_torque_back_nm = -20, -50

@@ -7,6 +7,7 @@
 -- figures over the second half (6-12 s).
 return {
   description = "Closed-loop bound with pitch control (Fig. 2-30)",
+  figure = "2-30",  -- the thesis figure it reproduces (cited in plot titles)
   model = "models/scout2_planar.lua",
   controller = "scripts/bound_pitch_control.lua",
   duration_s = 12,

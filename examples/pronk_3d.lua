@@ -10,6 +10,7 @@
 -- the planar one does (its legs never leave their stops, so no stance is sensed).
 local s = base("pronk.lua")
 s.description = "Pronk in 3D with the open-loop pronk controller (Figs. 3-9 to 3-11)"
+s.figure = "3-9 to 3-11"
 s.model = "models/scout2.lua"
 s.initial.vx_mps = 0.6
 return s

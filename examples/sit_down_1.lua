@@ -6,6 +6,7 @@
 -- sequence's goal, not a crash; summary.json's "posture" says whether it got there.
 return {
   description = "Sitting down, way 1 (Fig. 3-15)",
+  figure = "3-15",  -- the thesis figure it reproduces (cited in plot titles)
   model = "models/scout2.lua",
   controller = "scripts/sit_down.lua",
   duration_s = 6,

@@ -7,6 +7,7 @@
 -- got there.
 local s = base("sit_down_1.lua")
 s.description = "Sitting down, way 2 (Fig. 3-16)"
+s.figure = "3-16"
 s.params.way = 2
 s.final_posture.hip_deg = { front = 90, back = -90 }
 return s

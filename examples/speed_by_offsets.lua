@@ -7,6 +7,7 @@
 -- its speeds in this model (a steady run at each offset, docs/results.md).
 local s = base("bound_closed_loop.lua")
 s.description = "Closed-loop bound, speed stepped by touchdown offsets (Fig. 2-26)"
+s.figure = "2-26"
 s.duration_s = 18
 local steps = { -0.025, 0.01, 0.05, 0.07, 0.09 }  -- m, added to both offsets
 for i, d in ipairs(steps) do

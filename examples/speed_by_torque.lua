@@ -6,6 +6,7 @@
 -- the commanded torque <leg>_cmd_nm against the applied <leg>_torque_nm).
 return {
   description = "Closed-loop bound, speed by stance torque (Figs. 2-27, 2-28)",
+  figure = "2-27, 2-28",  -- the thesis figure it reproduces (cited in plot titles)
   model = "models/scout2_planar.lua",
   controller = "scripts/bound_closed_loop.lua",
   duration_s = 11,

@@ -6,6 +6,7 @@
 -- sequence, not a crash; summary.json's "posture" says whether it ended standing.
 return {
   description = "Standing up from lying on the belly (Fig. 3-14)",
+  figure = "3-14",  -- the thesis figure it reproduces (cited in plot titles)
   model = "models/scout2.lua",
   controller = "scripts/stand_up.lua",
   duration_s = 4,

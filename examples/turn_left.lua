@@ -7,5 +7,6 @@
 -- (x, y), yaw_deg and roll_deg; summary.json's "heading" has the turn's figures.
 local s = base("bound_3d.lua")
 s.description = "Bounding turn to the left, 50 % more stance torque on the outer side (Fig. 3-13)"
+s.figure = "3-13"
 s.events = { { t_s = 3, set = { turn_direction = "left" } } }
 return s

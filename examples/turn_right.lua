@@ -7,5 +7,6 @@
 -- (x, y), yaw_deg and roll_deg; summary.json's "heading" has the turn's figures.
 local s = base("turn_left.lua")
 s.description = "Bounding turn to the right, 50 % more stance torque on the outer side (Fig. 3-13)"
+s.figure = "3-13"
 s.events = { { t_s = 3, set = { turn_direction = "right" } } }
 return s

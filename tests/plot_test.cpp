@@ -92,6 +92,64 @@ TEST(Plot, ThreeDRunHasAPanelPerLeg) {
     EXPECT_TRUE(has(manifest, std::string("\"") + leg + " hip\"")) << leg;
 }
 
+// Issue 14: on a one-leg model the torque_speed title was clipped, and every run's
+// titles cited thesis figures. Titles now name the scenario, and plot.py measures that
+// each title and legend lies inside its figure as drawn ("fits").
+TEST(Plot, OneLegTitlesFitAndNameTheScenarioNotAFigure) {
+  const std::string dir = short_run("examples/hopper_drop.lua", 0.5, "plot_hopper");
+  const CliResult r = scoutsim("plot " + dir);
+  ASSERT_EQ(r.code, 0) << r.out;
+  expect_figure(dir + "/plots/torque_speed.png");
+  const std::string manifest = test::read_file(dir + "/plots/plots.json");
+  EXPECT_TRUE(has(manifest,
+                  "\"run\": \"One-legged hopper dropped onto its leg "
+                  "(examples/hopper_drop.lua)\""))
+      << manifest;
+  EXPECT_FALSE(has(manifest, "Fig")) << "the hopper reproduces no thesis figure: " << manifest;
+  EXPECT_TRUE(has(manifest, "\"fits\": true")) << manifest;
+  EXPECT_FALSE(has(manifest, "\"fits\": false")) << manifest;
+}
+
+TEST(Plot, AScenarioThatNamesItsFigureIsCitedInTheTitles) {
+  const std::string dir = test::temp_dir("plot_figure");
+  std::filesystem::create_directories(dir);
+  test::write_file(dir + "/scenario.lua", "local s = base(\"" + std::string(SCOUT_SOURCE_DIR) +
+                                              "/examples/hopper_drop.lua\")\n"
+                                              "s.figure = \"2-99, 2-100\"\nreturn s\n");
+  Scenario sc = load_scenario(dir + "/scenario.lua");
+  sc.duration_s = 0.3;
+  ASSERT_TRUE(test::run(sc, dir + "/run").error.empty());
+  ASSERT_EQ(scoutsim("plot " + dir + "/run").code, 0);
+  const std::string manifest = test::read_file(dir + "/run/plots/plots.json");
+  EXPECT_TRUE(has(manifest, "One-legged hopper dropped onto its leg")) << manifest;
+  EXPECT_TRUE(has(manifest, "cf. thesis Figs. 2-99, 2-100\"")) << manifest;
+}
+
+// `scoutsim plot A B C`: the runs drawn over each other with a legend entry per run; two
+// runs of one scenario are told apart by their folders.
+TEST(Plot, SeveralRunsAreOverlaid) {
+  const std::string a = short_run("examples/bound_open_loop.lua", 0.6, "plot_overlay_a");
+  const std::string b = short_run("examples/bound_open_loop.lua", 0.4, "plot_overlay_b");
+  const std::string c = short_run("examples/hopper_drop.lua", 0.5, "plot_overlay_c");
+  const CliResult r = scoutsim("plot " + a + " " + b + " " + c + " --channel pitch_rate_dps");
+  ASSERT_EQ(r.code, 0) << r.out;
+  expect_figure(a + "/overlay/pitch_speed.png");
+  expect_figure(a + "/overlay/channel_pitch_rate_dps.png");
+  const std::string manifest = test::read_file(a + "/overlay/plots.json");
+  const std::string folder_a = std::filesystem::path(a).filename().string();
+  const std::string folder_b = std::filesystem::path(b).filename().string();
+  EXPECT_TRUE(has(manifest, "\"" + folder_a + "\",\n  \"" + folder_b +
+                                "\",\n  \"One-legged hopper dropped onto its leg\"\n"))
+      << manifest;
+  EXPECT_TRUE(has(manifest, "Body pitch and forward velocity of 3 runs")) << manifest;
+  EXPECT_FALSE(has(manifest, "\"fits\": false")) << manifest;
+  // A folder without a log fails before anything is drawn.
+  const CliResult bad = scoutsim("plot " + a + " " + a + "/nowhere --out " + a + "/bad");
+  EXPECT_EQ(bad.code, 3) << bad.out;
+  EXPECT_TRUE(has(bad.out, "nowhere/log.csv")) << bad.out;
+  EXPECT_FALSE(std::filesystem::exists(a + "/bad/pitch_speed.png"));
+}
+
 TEST(Plot, UnknownChannelAndMissingLogFailCleanly) {
   const std::string dir = short_run("examples/bound_open_loop.lua", 0.1, "plot_bad");
   CliResult r = scoutsim("plot " + dir + " --channel warp_factor");

@@ -1,20 +1,25 @@
 #!/usr/bin/python3
 """Draws a scoutsim run's log.csv as PNG figures in the style of the thesis.
 
-    scoutsim plot DIR [--out OUT] [--channel NAME ...] [--from S] [--to S]
+    scoutsim plot DIR [DIR ...] [--out OUT] [--channel NAME ...] [--from S] [--to S]
 
 DIR is a run's output directory (it holds log.csv; summary.json is used when
 present). Figures, written to OUT (default DIR/plots):
 
-  pitch_speed.png    body pitch, forward velocity and height against time (Fig. 2-17)
-  leg_states.png     each leg's state (flight, loading, unloading) and length (Fig. 3-3)
+  pitch_speed.png    body pitch, forward velocity and height against time
+  leg_states.png     each leg's state (flight, loading, unloading) and length
   torque_speed.png   applied hip torque against hip speed over the motor's
-                     operating region (Fig. 2-25)
-  torque_slip.png    commanded and applied torque with the slip limits (Fig. 2-23)
+                     operating region
+  torque_slip.png    commanded and applied torque with the slip limits
   channel_NAME.png   one per --channel: a column of log.csv, a per-leg column
                      without the leg's name (spring_n), or a controller channel
   stance.png         when DIR holds a stance.csv (scoutsim stance): the simulated
-                     stance against the analytic model (Figs. 2-4 to 2-6)
+                     stance against the analytic model
+
+Titles name the scenario (its description and file, from summary.json) and cite a
+thesis figure only when the scenario says which one it reproduces (figure = "2-17").
+Several DIRs overlay their runs, one colour and legend entry per run, in
+pitch_speed.png and the --channel figures (default OUT: the first DIR's overlay/).
 
 plots.json lists every figure with its panels. Time windows: pitch_speed and
 torque_speed cover the whole run, leg_states and torque_slip its last second, unless
@@ -27,6 +32,7 @@ import argparse
 import json
 import os
 import sys
+import textwrap
 
 import numpy as np
 
@@ -43,7 +49,11 @@ TITLES = {"x": "Forward position", "y": "Lateral position (left)", "z": "Body he
           "vx": "Forward velocity (x)", "vz": "Vertical velocity"}
 PHASES = [(1, "loading", "#e08a2c"), (2, "unloading", "#4f8fc0")]  # 0 is flight
 LEG_COLOURS = ["#1f5fa8", "#c0392b", "#2e8b57", "#8e44ad", "#d68910", "#566573"]
+RUN_COLOURS = ["#1f5fa8", "#c0392b", "#2e8b57", "#8e44ad", "#d68910", "#566573", "#17a589",
+               "#a04000"]
 LAST_WINDOW_S = 1.0
+SUPTITLE_PT = 11
+INLINE_LEGEND_MAX = 4  # more entries than this: the legend goes beside the panel
 
 
 class UsageError(Exception):
@@ -106,6 +116,46 @@ def read_summary(run_dir):
         return {}
 
 
+def thesis_figure(summary):
+    """ "thesis Fig. 2-17" when the scenario says which figure it reproduces, else "". """
+    figure = str(summary.get("figure", "") or "").strip()
+    if not figure:
+        return ""
+    several = any(mark in figure for mark in (",", " to ", " and ", "–"))
+    return f"thesis Fig{'s' if several else ''}. {figure}"
+
+
+def run_title(summary, run_dir):
+    """The scenario a run came from: its description and file, and its thesis figure."""
+    scenario = summary.get("scenario") or run_dir
+    description = str(summary.get("description", "") or "").strip()
+    title = f"{description} ({scenario})" if description else scenario
+    cite = thesis_figure(summary)
+    if not cite or str(summary.get("figure")).strip() in description:  # already cited
+        return title
+    return f"{title}, cf. {cite}"
+
+
+def run_label(summary, run_dir):
+    """A short name for a run in an overlay's legend."""
+    return str(summary.get("description") or summary.get("scenario") or run_dir)
+
+
+def wrap_to(text, width_in, fontsize_pt):
+    """Breaks text into lines that fit a figure `width_in` inches wide."""
+    chars = max(20, int(width_in * 72 / (fontsize_pt * 0.55)))
+    return "\n".join(textwrap.fill(line, chars) for line in text.split("\n"))
+
+
+def legend(ax, entries, **kw):
+    """A legend inside the panel for a few entries, beside it for many."""
+    if entries > INLINE_LEGEND_MAX:
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, borderaxespad=0,
+                  **{k: v for k, v in kw.items() if k not in ("loc", "ncol", "fontsize")})
+    else:
+        ax.legend(**kw)
+
+
 # ---- figure helpers ---------------------------------------------------------------
 
 class Figures:
@@ -118,17 +168,34 @@ class Figures:
         self.written = []
 
     def save(self, fig, name, title, panels):
-        fig.suptitle(f"{title}\n{self.run_title}", fontsize=11)
+        width_in = fig.get_size_inches()[0]
+        heading = fig.suptitle(wrap_to(f"{title}\n{self.run_title}", width_in, SUPTITLE_PT),
+                               fontsize=SUPTITLE_PT)
         fig.align_ylabels()
         path = os.path.join(self.out_dir, name)
         # No date or software version in the file: the same log gives the same bytes.
         fig.savefig(path, dpi=self.dpi, metadata={"Software": None})
+        fits = inside_figure(fig, [heading] + [a.get_legend() for a in panels])
         plt.close(fig)
         self.written.append({
-            "file": name, "title": title,
+            "file": name, "title": title, "run": self.run_title, "fits": fits,
             "panels": [{"title": a.get_title(), "ylabel": a.get_ylabel(),
                         "xlabel": a.get_xlabel()} for a in panels]})
         print(path)
+
+
+def inside_figure(fig, artists):
+    """True when the title and legends lie wholly inside the figure as it was drawn."""
+    renderer = fig.canvas.get_renderer()
+    page = fig.bbox
+    for artist in artists:
+        if artist is None:
+            continue
+        box = artist.get_window_extent(renderer)
+        if box.x0 < page.x0 - 0.5 or box.x1 > page.x1 + 0.5 or box.y0 < page.y0 - 0.5 \
+                or box.y1 > page.y1 + 0.5:
+            return False
+    return True
 
 
 def window(log, t0, t1, default_last_s=None):
@@ -165,7 +232,7 @@ def time_axis(ax):
 # ---- the figures ------------------------------------------------------------------
 
 def pitch_speed(log, figs, summary, t0, t1):
-    """Fig. 2-17: body pitch and forward velocity (and height) against time."""
+    """Body pitch and forward velocity (and height) against time (as Fig. 2-17)."""
     if not log.has("pitch_deg", "forward_mps", "z"):
         return
     m = window(log, t0, t1)
@@ -188,19 +255,19 @@ def pitch_speed(log, figs, summary, t0, t1):
     time_axis(axes[2])
     for ax in axes:
         ax.grid(True, alpha=0.3)
-    figs.save(fig, "pitch_speed.png", "Body pitch and forward velocity (cf. thesis Fig. 2-17)",
-              axes)
+    figs.save(fig, "pitch_speed.png", "Body pitch and forward velocity", axes)
 
 
 def leg_states(log, figs, t0, t1):
-    """Fig. 3-3: the legs' states over time, with their lengths."""
+    """The legs' states over time, with their lengths (as Fig. 3-3)."""
     legs = [l for l in log.legs if log.has(f"{l}_phase", f"{l}_len_m")]
     if not legs:
         return
     m = window(log, t0, t1, LAST_WINDOW_S)
     t = log.t[m]
-    fig, axes = plt.subplots(2, 1, sharex=True, figsize=(8, 5.6),
-                             gridspec_kw={"height_ratios": [1, 1.6]})
+    bars = max(1.0, 0.3 * len(legs))  # a bar per leg, a readable height each
+    fig, axes = plt.subplots(2, 1, sharex=True, figsize=(8, 4.4 + 0.3 * len(legs)),
+                             gridspec_kw={"height_ratios": [bars, 1.6]})
     ax = axes[0]
     dt = np.median(np.diff(t))
     for row, leg in enumerate(legs):
@@ -222,15 +289,15 @@ def leg_states(log, figs, t0, t1):
         ax.plot(t, log[f"{leg}_len_m"][m], color=leg_colour(i), lw=1.2, label=leg)
     ax.set_title("Leg length (hip to toe; shortens as the spring compresses)")
     ax.set_ylabel(label("Length", "m"))
-    ax.legend(loc="lower right", fontsize=8, ncol=min(4, len(legs)))
+    legend(ax, len(legs), loc="lower right", fontsize=8, ncol=min(4, len(legs)))
     time_axis(ax)
     for a in axes:
         a.grid(True, alpha=0.3)
-    figs.save(fig, "leg_states.png", "Leg states (cf. thesis Fig. 3-3)", axes)
+    figs.save(fig, "leg_states.png", "Leg states", axes)
 
 
 def torque_speed(log, figs, t0, t1):
-    """Fig. 2-25: applied torque against hip speed, over the motor's region."""
+    """Applied torque against hip speed, over the motor's region (as Fig. 2-25)."""
     legs = [l for l in log.legs
             if log.has(f"{l}_hip_rate_dps", f"{l}_torque_nm", f"{l}_motor_lo_nm",
                        f"{l}_motor_hi_nm")]
@@ -239,7 +306,9 @@ def torque_speed(log, figs, t0, t1):
     m = window(log, t0, t1)
     cols = min(len(legs), 2)  # four legs: a 2 x 2 grid
     rows = (len(legs) + cols - 1) // cols
-    fig, grid = plt.subplots(rows, cols, sharey=True, figsize=(4.4 * cols + 0.6, 4.2 * rows + 0.4),
+    # One leg still gets a figure wide enough for its title.
+    width_in = max(6.4, 4.4 * cols + 0.6)
+    fig, grid = plt.subplots(rows, cols, sharey=True, figsize=(width_in, 4.2 * rows + 0.4),
                              squeeze=False)
     axes = grid.flatten()[: len(legs)]
     for ax in grid.flatten()[len(legs):]:
@@ -270,13 +339,12 @@ def torque_speed(log, figs, t0, t1):
             ax.set_ylabel(label("Applied torque", "N m"))
         ax.grid(True, alpha=0.3)
         ax.legend(loc="upper right", fontsize=7, markerscale=4)
-    figs.save(fig, "torque_speed.png",
-              "Hip torque against hip speed in the motor's operating region (cf. thesis Fig. 2-25)",
+    figs.save(fig, "torque_speed.png", "Hip torque against hip speed in the motor's operating region",
               axes)
 
 
 def torque_slip(log, figs, t0, t1):
-    """Fig. 2-23: commanded and applied torque with the slip-prevention limits."""
+    """Commanded and applied torque with the slip-prevention limits (as Fig. 2-23)."""
     legs = [l for l in log.legs
             if log.has(f"{l}_cmd_nm", f"{l}_torque_nm", f"{l}_slip_lo_nm", f"{l}_slip_hi_nm")]
     if not legs:
@@ -309,8 +377,7 @@ def torque_slip(log, figs, t0, t1):
         ax.grid(True, alpha=0.3)
         ax.legend(loc="upper right", fontsize=7, ncol=4)
     time_axis(axes[-1])
-    figs.save(fig, "torque_slip.png",
-              "Commanded and applied hip torque with slip limits (cf. thesis Fig. 2-23)", axes)
+    figs.save(fig, "torque_slip.png", "Commanded and applied hip torque with slip limits", axes)
 
 
 def channel_columns(log, name):
@@ -334,7 +401,7 @@ def channel(log, figs, name, t0, t1):
     for i, c in enumerate(columns):
         ax.plot(t, log[c][m], color=leg_colour(i), lw=1.2, label=c)
     if len(columns) > 1:
-        ax.legend(loc="upper right", fontsize=8)
+        legend(ax, len(columns), loc="upper right", fontsize=8)
     title = TITLES.get(name, name)
     ax.set_title(title)
     ax.set_ylabel(label(name, unit_of(columns[0])))
@@ -344,10 +411,137 @@ def channel(log, figs, name, t0, t1):
     figs.save(fig, f"channel_{safe}.png", f"{title} against time", [ax])
 
 
+# ---- overlays of several runs -------------------------------------------------------
+
+LINE_STYLES = ["-", "--", ":", "-."]
+
+
+def run_colour(i):
+    return RUN_COLOURS[i % len(RUN_COLOURS)]
+
+
+def overlay_labels(summaries, run_dirs):
+    """One legend entry per run; runs of one scenario are told apart by their folder."""
+    labels = [run_label(s, d) for s, d in zip(summaries, run_dirs)]
+    folders = [os.path.basename(os.path.normpath(d)) or d for d in run_dirs]
+    return [f if labels.count(l) > 1 else l for l, f in zip(labels, folders)]
+
+
+def overlay_pitch_speed(logs, labels, figs, t0, t1):
+    """Pitch, forward velocity and height of every run against time."""
+    runs = [(log, l) for log, l in zip(logs, labels) if log.has("pitch_deg", "forward_mps", "z")]
+    if not runs:
+        return
+    fig, axes = plt.subplots(3, 1, sharex=True, figsize=(8, 6.8))
+    for i, (log, name) in enumerate(runs):
+        m = window(log, t0, t1)
+        for ax, column in zip(axes, ("pitch_deg", "forward_mps", "z")):
+            ax.plot(log.t[m], log[column][m], color=run_colour(i), lw=1.1, label=name)
+    for ax, (title, ylabel, unit) in zip(axes, [("Body pitch (nose up positive)", "Pitch", "deg"),
+                                                ("Forward velocity", "Velocity", "m/s"),
+                                                ("Body height", "Height", "m")]):
+        ax.set_title(title)
+        ax.set_ylabel(label(ylabel, unit))
+        ax.grid(True, alpha=0.3)
+    axes[0].axhline(0, color="k", lw=0.6)
+    legend(axes[0], len(runs), loc="upper right", fontsize=7)
+    time_axis(axes[2])
+    figs.save(fig, "pitch_speed.png", f"Body pitch and forward velocity of {len(runs)} runs", axes)
+
+
+def overlay_channel(logs, labels, figs, name, t0, t1):
+    """A --channel of every run: a colour per run, a line style per leg's column."""
+    fig, ax = plt.subplots(figsize=(8, 4.4))
+    entries = 0
+    first = None
+    for i, (log, run) in enumerate(zip(logs, labels)):
+        columns = channel_columns(log, name)
+        first = first or columns[0]
+        m = window(log, t0, t1)
+        for j, c in enumerate(columns):
+            ax.plot(log.t[m], log[c][m], color=run_colour(i), lw=1.1,
+                    ls=LINE_STYLES[j % len(LINE_STYLES)],
+                    label=run if len(columns) == 1 else f"{run}: {leg_of(c, name)}")
+            entries += 1
+    title = TITLES.get(name, name)
+    ax.set_title(title)
+    ax.set_ylabel(label(name, unit_of(first)))
+    legend(ax, entries, loc="upper right", fontsize=7)
+    time_axis(ax)
+    ax.grid(True, alpha=0.3)
+    safe = "".join(ch if ch.isalnum() or ch in "_-" else "_" for ch in name)
+    figs.save(fig, f"channel_{safe}.png", f"{title} against time, {len(logs)} runs", [ax])
+
+
+def leg_of(column, name):
+    """front_hip_deg for channel hip_deg: "front"."""
+    return column[: -len(name) - 1] if column.endswith("_" + name) else column
+
+
+def overlay_title(summaries, run_dirs):
+    figures = {thesis_figure(s) for s in summaries}
+    names = []
+    for s, d in zip(summaries, run_dirs):
+        if run_label(s, d) not in names:
+            names.append(run_label(s, d))
+    title = "; ".join(names)
+    cite = figures.pop() if len(figures) == 1 else ""
+    return f"{title}, cf. {cite}" if cite else title
+
+
+def overlay(args):
+    """`scoutsim plot A B ...`: the runs drawn over each other."""
+    logs, summaries = [], []
+    try:
+        for d in args.run_dirs:
+            logs.append(Log(os.path.join(d, "log.csv")))
+            summaries.append(read_summary(d))
+        for log in logs:  # unknown names fail before anything is drawn
+            for name in args.channel:
+                channel_columns(log, name)
+    except LogError as e:
+        print(f"scoutsim plot: error: {e}", file=sys.stderr)
+        return 3
+    except UsageError as e:
+        print(f"scoutsim plot: {e}", file=sys.stderr)
+        return 2
+    out_dir = args.out or os.path.join(args.run_dirs[0], "overlay")
+    try:
+        os.makedirs(out_dir, exist_ok=True)
+    except OSError as e:
+        print(f"scoutsim plot: error: cannot create {out_dir}: {e.strerror}", file=sys.stderr)
+        return 3
+    labels = overlay_labels(summaries, args.run_dirs)
+    start_matplotlib()
+    figs = Figures(out_dir, overlay_title(summaries, args.run_dirs), args.dpi)
+    try:
+        overlay_pitch_speed(logs, labels, figs, args.t0, args.t1)
+        for name in args.channel:
+            overlay_channel(logs, labels, figs, name, args.t0, args.t1)
+    except UsageError as e:
+        print(f"scoutsim plot: {e}", file=sys.stderr)
+        return 2
+    with open(os.path.join(out_dir, "plots.json"), "w") as f:
+        json.dump({"logs": [log.path for log in logs], "runs": labels, "figures": figs.written},
+                  f, indent=1)
+        f.write("\n")
+    return 0
+
+
 # ---- command line -----------------------------------------------------------------
 
+def start_matplotlib():
+    global plt
+    import matplotlib
+    matplotlib.use("Agg")  # files only, no display
+    import matplotlib.pyplot
+    plt = matplotlib.pyplot
+    plt.rcParams.update({"font.size": 9, "axes.titlesize": 9.5, "axes.titleweight": "bold",
+                         "figure.constrained_layout.use": True})
+
+
 def stance(path, figs):
-    """Figs. 2-4 to 2-6: a simulated stance (solid) against the analytic model (dashed)."""
+    """A simulated stance (solid) against the analytic model (dashed), as Figs. 2-4 to 2-6."""
     st = Log(path)
     t = (st.t - st.t[0]) * 1000
     rows = [("len_m", "Leg length", "m"), ("len_rate_mps", "Leg length rate", "m/s"),
@@ -363,8 +557,7 @@ def stance(path, figs):
     axes[0, 0].legend(loc="best", fontsize=8)
     for ax in axes[2]:
         ax.set_xlabel(label("Time from the sensed touchdown", "ms"))
-    figs.save(fig, "stance.png", "A stance against the analytic model (cf. thesis Figs. 2-4 to 2-6)",
-              list(axes.flat))
+    figs.save(fig, "stance.png", "A stance against the analytic model (§2.3.1)", list(axes.flat))
 
 
 def parse(argv):
@@ -372,8 +565,11 @@ def parse(argv):
         prog="scoutsim plot",
         description="Draws a run's log.csv as PNG figures like the thesis's "
                     "(docs/visualisation.md).")
-    p.add_argument("run_dir", metavar="DIR", help="a run's output directory (holds log.csv)")
-    p.add_argument("--out", metavar="OUT", help="where the figures go (default DIR/plots)")
+    p.add_argument("run_dirs", metavar="DIR", nargs="+",
+                   help="a run's output directory (holds log.csv); several overlay their runs")
+    p.add_argument("--out", metavar="OUT",
+                   help="where the figures go (default DIR/plots; for several runs the first "
+                        "DIR's overlay/)")
     p.add_argument("--channel", metavar="NAME", action="append", default=[],
                    help="also plot this column against time (repeatable), e.g. "
                         "front_spring_n, spring_n (every leg) or a controller channel")
@@ -388,6 +584,9 @@ def main(argv):
     if args.dpi < 30 or args.dpi > 600:
         print("scoutsim plot: --dpi must be 30 to 600", file=sys.stderr)
         return 2
+    if len(args.run_dirs) > 1:
+        return overlay(args)
+    args.run_dir = args.run_dirs[0]
     log_path = os.path.join(args.run_dir, "log.csv")
     stance_path = os.path.join(args.run_dir, "stance.csv")
     has_stance = os.path.exists(stance_path)
@@ -412,15 +611,8 @@ def main(argv):
     except UsageError as e:
         print(f"scoutsim plot: {e}", file=sys.stderr)
         return 2
-    global plt
-    import matplotlib
-    matplotlib.use("Agg")  # files only, no display
-    import matplotlib.pyplot
-    plt = matplotlib.pyplot
-    run_title = summary.get("scenario", args.run_dir)
-    plt.rcParams.update({"font.size": 9, "axes.titlesize": 9.5, "axes.titleweight": "bold",
-                         "figure.constrained_layout.use": True})
-    figs = Figures(out_dir, run_title, args.dpi)
+    start_matplotlib()
+    figs = Figures(out_dir, run_title(summary, args.run_dir), args.dpi)
     try:
         if log is not None:
             pitch_speed(log, figs, summary, args.t0, args.t1)
