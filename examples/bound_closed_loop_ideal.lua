@@ -5,5 +5,6 @@
 local s = base("bound_closed_loop.lua")
 s.description = "Closed-loop bound C2, ideal actuators and ground (Fig. 2-20)"
 s.figure = "2-20"
-s.events[1].set = { ["native.motor_model"] = false, ["native.slip_prevention"] = false, friction = 1.5 }
+s.events[1].set = { ["native.motor_model"] = false, ["native.slip_prevention"] = false,
+                    friction = 1.5 }
 return s

@@ -22,8 +22,6 @@
 --
 -- Assumptions not in the thesis are marked ASSUMED.
 
-local deg = math.pi / 180
-
 local function leg(name, forward_m)
   return {
     name = name,

@@ -62,6 +62,8 @@ local function turn_factors(robot, p)
   return p.turn_factor, 1
 end
 
+---@param robot Robot
+---@param p Params
 function C.init(robot, p)
   assert(#robot.each == 4 and robot.legs.front and robot.legs.back,
          "bound_3d.lua needs a model with front and back pairs (models/scout2.lua)")
@@ -83,6 +85,9 @@ local function leg_torque(robot, leg, stance, k, p, factor)
   return servo.leg_pd(p[k.touchdown] * units.deg, robot, leg, p.kp_nm_per_rad, p.kd_nms_per_rad)
 end
 
+---@param robot Robot
+---@param cmd Command
+---@param p Params
 function C.control(robot, cmd, p)
   local left, right = turn_factors(robot, p)
   for _, pair in ipairs(robot.legs) do

@@ -98,6 +98,8 @@ local function flight_torque(robot, leg, k, p, jumping, cmd)
                       target_rate(robot, leg, gamma))
 end
 
+---@param robot Robot
+---@param p Params
 function C.init(robot, p)
   timer = stance_timer.new(p.stance_guess_s)
   assert(p.stance_mode == "constant" or p.stance_mode == "speed",
@@ -114,6 +116,9 @@ function C.init(robot, p)
   end
 end
 
+---@param robot Robot
+---@param cmd Command
+---@param p Params
 function C.control(robot, cmd, p)
   local jumping = update_jump(robot, p)
   cmd.log.jumping = jumping

@@ -31,6 +31,8 @@ local function keys_for(name)
   return k
 end
 
+---@param robot Robot
+---@param p Params
 function C.init(robot, p)
   assert(p.angle_mode == "leg" or p.angle_mode == "hip",
          "angle_mode must be 'leg' or 'hip' (got " .. tostring(p.angle_mode) .. ")")
@@ -46,6 +48,9 @@ function C.init(robot, p)
   end
 end
 
+---@param robot Robot
+---@param cmd Command
+---@param p Params
 function C.control(robot, cmd, p)
   for _, leg in ipairs(robot.legs) do
     local k = keys_for(leg.name)

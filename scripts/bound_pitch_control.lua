@@ -67,7 +67,8 @@ end
 
 local function place(robot, leg, p, cmd)
   local speed = robot.vx_mps
-  local offset = raibert.offset_m(p.k_x_s, speed, p.desired_speed_mps, p["offset_" .. leg.name .. "_m"])
+  local offset = raibert.offset_m(p.k_x_s, speed, p.desired_speed_mps,
+                                  p["offset_" .. leg.name .. "_m"])
   local x = raibert.toe_ahead_m(speed, m.timer:expected_s(leg), offset)
   local gamma = raibert.leg_angle_rad(x, leg.rest_length_m)
   cmd.log["target_leg_" .. leg.name .. "_deg"] = gamma * units.rad
@@ -93,11 +94,15 @@ end
 
 local function unloading_torque(robot, leg, p, sign)
   local elapsed = robot.t_s - m.unload_start_s
-  if elapsed < p.speed_fraction * (m.last_unload_s or 0.05) then return speed_torque(robot, leg, p) end
+  if elapsed < p.speed_fraction * (m.last_unload_s or 0.05) then
+    return speed_torque(robot, leg, p)
+  end
   return pitch_torque(robot, leg, p, sign)
 end
 
-function C.init(robot, p)
+---@param _ Robot
+---@param p Params
+function C.init(_, p)
   m = { state = "back_to_front_flight", unexpected = 0, unload_start_s = 0,
         timer = stance_timer.new(p.stance_guess_s), theta_d = 0 }
 end
@@ -115,6 +120,9 @@ local function start_torques(robot, p, cmd)
   return t.front, t.back
 end
 
+---@param robot Robot
+---@param cmd Command
+---@param p Params
 function C.control(robot, cmd, p)
   advance(robot)
   local f, b = robot.legs.front, robot.legs.back

@@ -38,12 +38,17 @@ local function steps(p)
            rest }
 end
 
+---@param robot Robot
+---@param p Params
 function C.init(robot, p)
   assert(robot.legs.front and robot.legs.back, "sit_down.lua needs front and back pairs")
   assert(p.way == 1 or p.way == 2, "way must be 1 or 2 (got " .. tostring(p.way) .. ")")
   seq = sequence.new({ front = 0, back = 0 }, steps(p))
 end
 
+---@param robot Robot
+---@param cmd Command
+---@param p Params
 function C.control(robot, cmd, p)
   seq:control(robot, cmd, p.kp_nm_per_rad, p.kd_nms_per_rad)
 end

@@ -6,6 +6,9 @@ local units = require("units")
 
 local C = {}
 
+---@param robot Robot
+---@param cmd Command
+---@param p Params
 function C.control(robot, cmd, p)
   local target = p.hip_deg * units.deg
   for _, leg in ipairs(robot.each) do

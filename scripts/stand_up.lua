@@ -16,6 +16,8 @@ local sequence = require("sequence")
 local C = {}
 local seq
 
+---@param robot Robot
+---@param p Params
 function C.init(robot, p)
   assert(robot.legs.front and robot.legs.back, "stand_up.lua needs front and back pairs")
   local hold = { front = p.hold_max_nm, back = p.hold_max_nm }
@@ -27,6 +29,9 @@ function C.init(robot, p)
   })
 end
 
+---@param robot Robot
+---@param cmd Command
+---@param p Params
 function C.control(robot, cmd, p)
   seq:control(robot, cmd, p.kp_nm_per_rad, p.kd_nms_per_rad)
 end

@@ -38,3 +38,17 @@ if(SCOUT_CLANG_FORMAT)
   add_test(NAME Format.SourcesFollowClangFormat
            COMMAND ${SCOUT_CLANG_FORMAT} --dry-run --Werror ${_formatted_sources})
 endif()
+
+# luacheck over the Lua a user writes, with the repository's .luacheckrc (the sandbox's
+# globals). Skipped, with a message, where lua-check is not installed; CI installs it
+# (tools/install-deps.sh).
+find_program(SCOUT_LUACHECK luacheck)
+if(SCOUT_LUACHECK)
+  add_test(NAME Lua.LuacheckIsClean
+           COMMAND ${SCOUT_LUACHECK} --no-color --codes scripts examples models
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+else()
+  add_test(NAME Lua.LuacheckIsClean
+           COMMAND ${CMAKE_COMMAND} -E echo "luacheck not found: install lua-check (tools/install-deps.sh)")
+  set_tests_properties(Lua.LuacheckIsClean PROPERTIES SKIP_REGULAR_EXPRESSION "luacheck not found")
+endif()

@@ -12,11 +12,21 @@
 local timeline = require("timeline")
 local units = require("units")
 
+---A step: `{ name = "push", dur_s = 1.0, <pair or leg> = deg, max_nm = { <name> = N m } }`.
+---@alias SequenceStep table
+
+---@class Sequence
+---@field names string[] the pairs or legs it moves, sorted
+---@field steps SequenceStep[]
+---@field ends number[] s, when each step ends
 local sequence = {}
 sequence.__index = sequence
 
 -- start_deg: the hip angles at t = 0 per name; steps as above. Every step names the
 -- same set of pairs or legs as start_deg (a missing name keeps its angle).
+---@param start_deg table<string, number> hip angles at t = 0, deg
+---@param steps SequenceStep[]
+---@return Sequence
 function sequence.new(start_deg, steps)
   assert(#steps > 0, "a sequence needs at least one step")
   local names = {}
@@ -47,6 +57,8 @@ function sequence.new(start_deg, steps)
 end
 
 -- Hip targets at time t_s, rad, per name (one table reused every call).
+---@param t_s number
+---@return table<string, number> hip targets, rad
 function sequence:targets_rad(t_s)
   for _, name in ipairs(self.names) do
     self.out[name] = self.line:value_at(name, t_s) * units.deg
@@ -55,6 +67,9 @@ function sequence:targets_rad(t_s)
 end
 
 -- The step running at t_s (the last one once the sequence is over) and its index.
+---@param t_s number
+---@return integer index
+---@return SequenceStep step
 function sequence:step_at(t_s)
   for i, t_end in ipairs(self.ends) do
     if t_s < t_end then return i, self.steps[i] end
@@ -63,6 +78,7 @@ function sequence:step_at(t_s)
 end
 
 -- Total duration of the steps, s.
+---@return number
 function sequence:duration_s() return self.ends[#self.ends] end
 
 -- The legs a name stands for: a pair's two legs, or one leg.
@@ -78,6 +94,11 @@ end
 -- robot.t_s by a PD (kp N m/rad, kd N m s/rad), limited to the running step's
 -- max_nm[name] (no limit when absent). Logs the step index as `step` and the targets
 -- as target_<name>_deg. Returns the step index.
+---@param robot Robot
+---@param cmd Command
+---@param kp number N m/rad
+---@param kd number N m s/rad
+---@return integer step_index
 function sequence:control(robot, cmd, kp, kd)
   if not self.legs then
     self.legs, self.channels = {}, {}

@@ -10,6 +10,15 @@ local sync = {}
 
 -- a, b: the pair's two leg views; ta, tb: their torques. kp in N m/rad, kd in
 -- N m s/rad. Returns the two torques and delta_tau (Kp dphi + Kd dphidot, a minus b).
+---@param a Leg
+---@param b Leg
+---@param ta number N m
+---@param tb number N m
+---@param kp number N m/rad
+---@param kd number N m s/rad
+---@return number ta_nm
+---@return number tb_nm
+---@return number delta_tau_nm
 function sync.pair(a, b, ta, tb, kp, kd)
   local d = kp * (a.hip_angle_rad - b.hip_angle_rad) + kd * (a.hip_rate_radps - b.hip_rate_radps)
   local drive = ta + tb

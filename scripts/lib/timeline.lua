@@ -1,9 +1,18 @@
 -- Timelines of timed changes: a list of keyframes { t_s = ..., <name> = value, ... }
 -- sorted by time. value_at(t) gives every named value at time t, either held from
 -- the latest keyframe (step) or interpolated linearly to the next one (ramp).
+---@alias TimelineMode "step"|"ramp"
+
+---@class Timeline
+---@field frames table[] keyframes `{ t_s = ..., <name> = value }`, in time order
+---@field mode TimelineMode
 local timeline = {}
 timeline.__index = timeline
 
+-- A timeline of `keyframes` (in time order); mode "step" (default) or "ramp".
+---@param keyframes table[]
+---@param mode? TimelineMode
+---@return Timeline
 function timeline.new(keyframes, mode)
   assert(#keyframes > 0, "timeline needs at least one keyframe")
   for i = 2, #keyframes do
@@ -13,12 +22,18 @@ function timeline.new(keyframes, mode)
 end
 
 -- Index of the latest keyframe at or before t (1 if t is before the first).
+---@param t_s number
+---@return integer
 function timeline:index_at(t_s)
   local frames, i = self.frames, 1
   while i < #frames and frames[i + 1].t_s <= t_s do i = i + 1 end
   return i
 end
 
+-- The value of `name` at t_s: held (step) or interpolated (ramp).
+---@param name string
+---@param t_s number
+---@return any
 function timeline:value_at(name, t_s)
   local frames = self.frames
   local i = self:index_at(t_s)
