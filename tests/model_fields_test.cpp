@@ -70,6 +70,15 @@ TEST(ModelFields, ReferenceDocIsWhatTheTablePrints) {
          "  build/scoutsim reference model > docs/model_reference.md";
 }
 
+TEST(ModelFields, ReferenceCommandPrintsTheTablesAndRefusesOtherWords) {
+  test::CliResult r = test::scoutsim("reference model");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.out, model_reference_markdown());
+  r = test::scoutsim("reference robots");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("reference needs 'model' or 'scenario'"), std::string::npos) << r.out;
+}
+
 template <class T>
 void expect_required_fields_missing(const std::vector<Field<T>>& fields, const std::string& prefix,
                                     const std::string& dir) {

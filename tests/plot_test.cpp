@@ -90,6 +90,40 @@ TEST(Plot, ThreeDRunHasAPanelPerLeg) {
   const std::string manifest = test::read_file(dir + "/figs/plots.json");
   for (const char* leg : {"front_left", "front_right", "back_left", "back_right"})
     EXPECT_TRUE(has(manifest, std::string("\"") + leg + " hip\"")) << leg;
+  EXPECT_FALSE(has(manifest, "\"fits\": false")) << manifest;
+}
+
+// Six legs (the hopper's leg six times along the body): a panel per leg, and every
+// title and legend still inside its figure.
+TEST(Plot, SixLegsStillFit) {
+  const std::string dir = test::temp_dir("plot_six");
+  std::filesystem::create_directories(dir);
+  const std::string src = SCOUT_SOURCE_DIR;
+  test::write_file(dir + "/six.lua", "local m = base(\"" + src +
+                                         "/models/hopper.lua\")\n"
+                                         "local leg = m.legs[1]\nm.legs = {}\n"
+                                         "for i = 1, 6 do\n"
+                                         "  local l = {}\n"
+                                         "  for k, v in pairs(leg) do l[k] = v end\n"
+                                         "  l.name = \"leg\" .. i\n"
+                                         "  l.hip = { forward_m = 0.05 * (i - 3.5) }\n"
+                                         "  m.legs[i] = l\n"
+                                         "end\nm.name = \"six\"\nreturn m\n");
+  test::write_file(dir + "/scenario.lua", "local s = base(\"" + src +
+                                              "/examples/hopper_drop.lua\")\n"
+                                              "s.model = \"six.lua\"\n"
+                                              "s.description = \"Six legs\"\nreturn s\n");
+  Scenario sc = load_scenario(dir + "/scenario.lua");
+  sc.duration_s = 0.3;
+  ASSERT_TRUE(test::run(sc, dir + "/run").error.empty());
+  const CliResult r = scoutsim("plot " + dir + "/run");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string manifest = test::read_file(dir + "/run/plots/plots.json");
+  for (int i = 1; i <= 6; ++i)
+    EXPECT_TRUE(has(manifest, "\"leg" + std::to_string(i) + " hip\"")) << i;
+  EXPECT_TRUE(has(manifest, "\"fits\": true")) << manifest;
+  EXPECT_FALSE(has(manifest, "\"fits\": false")) << manifest;
+  expect_figure(dir + "/run/plots/leg_states.png");
 }
 
 // Issue 14: on a one-leg model the torque_speed title was clipped, and every run's
