@@ -10,6 +10,7 @@ packages=(
   ffmpeg                               # --video (and its test)
   chromium                             # the view page's browser test (headless)
   python3 python3-matplotlib python3-numpy              # plots (tools/plot.py)
+  lua-check                            # luacheck over scripts/ and examples/ (a test)
 )
 
 missing=()
