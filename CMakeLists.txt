@@ -21,7 +21,9 @@ set(SCOUTSIM_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 # ---- engine: C++ core, knows nothing of Lua ---------------------------------------
 add_library(scoutsim_engine STATIC
+  engine/bare_physics.cpp
   engine/error.cpp
+  engine/progress.cpp
   engine/model.cpp
   engine/model_fields.cpp
   engine/reference_text.cpp

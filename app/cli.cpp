@@ -18,6 +18,7 @@
 #include "bindings/lua_controller.h"
 #include "bindings/model_loader.h"
 #include "bindings/scenario_loader.h"
+#include "engine/bare_physics.h"
 #include "engine/error.h"
 #include "engine/runner.h"
 #include "engine/stance_check.h"
@@ -348,30 +349,71 @@ int cmd_plot(const std::vector<std::string>& args) {
   return status;
 }
 
-int cmd_bench(const Options& o) {
-  std::vector<double> rtf, tick_us, lua_share;
-  Summary last;
-  for (int r = 0; r < o.repeat; ++r) {
-    Loaded l = load(o);
-    RunOptions ro;
-    ro.write_files = false;
-    last = run_scenario(l.scenario, l.model, *l.controller, ro);
-    if (!last.error.empty()) throw Error(last.error);
-    rtf.push_back(last.real_time_factor);
-    tick_us.push_back(1e6 * last.wall_time_s / (last.sim_time_s / 0.001));
-    lua_share.push_back(last.controller_time_fraction);
-  }
-  auto median = [](std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// The run's applied hip torques, tick by tick: what the bare physics loop replays.
+std::vector<std::vector<double>> applied_torques(const Options& o) {
+  Loaded l = load(o);
+  std::vector<std::vector<double>> torques;
+  RunOptions ro;
+  ro.write_files = false;
+  ro.on_tick = [&](const Simulator& sim) {
+    std::vector<double> t;
+    for (const LegState& leg : sim.last_tick().legs) t.push_back(leg.applied_nm);
+    torques.push_back(std::move(t));
   };
+  const Summary s = run_scenario(l.scenario, l.model, *l.controller, ro);
+  if (!s.error.empty()) throw Error(s.error);
+  return torques;
+}
+
+int cmd_bench(const Options& o) {
+  std::vector<double> rtf, tick_us, lua_share, logged_us, bare_us;
+  Summary last;
+  const std::string log_dir =
+      (std::filesystem::temp_directory_path() / ("scoutsim_bench_" + std::to_string(getpid())))
+          .string();
+  const ScratchDir scratch{log_dir};
+  const std::vector<std::vector<double>> torques = applied_torques(o);
+  for (int r = 0; r < o.repeat; ++r) {
+    for (const bool logging : {false, true}) {
+      Loaded l = load(o);
+      RunOptions ro;
+      ro.write_files = logging;
+      ro.out_dir = log_dir;
+      const Summary s = run_scenario(l.scenario, l.model, *l.controller, ro);
+      if (!s.error.empty()) throw Error(s.error);
+      const double us = 1e6 * s.wall_time_s / torques.size();
+      (logging ? logged_us : tick_us).push_back(us);
+      if (logging) continue;
+      last = s;
+      rtf.push_back(s.real_time_factor);
+      lua_share.push_back(s.controller_time_fraction);
+    }
+    Loaded l = load(o);
+    const Simulator sim = make_simulator(l.scenario, l.model);
+    const int steps = static_cast<int>(std::lround(0.001 / last.physics_dt_s));
+    const BareRun bare =
+        run_bare_physics(l.model, sim.config().initial, sim.physics().ground_friction(), torques,
+                         steps, last.physics_dt_s);
+    bare_us.push_back(1e6 * bare.wall_s / torques.size());
+  }
   std::printf("scenario            %s\n", o.scenario.c_str());
   std::printf("physics dt          %.4g s (%d steps per 1 ms tick)\n", last.physics_dt_s,
               static_cast<int>(std::lround(0.001 / last.physics_dt_s)));
-  std::printf("simulated           %.2f s, %d runs, no files written\n", last.sim_time_s, o.repeat);
-  std::printf("real-time factor    %.0fx (median)\n", median(rtf));
-  std::printf("cost per tick       %.2f us (median)\n", median(tick_us));
-  std::printf("Lua controller      %.1f %% of the run (median)\n", 100 * median(lua_share));
+  std::printf("simulated           %.2f s, %d runs of each kind (medians below)\n", last.sim_time_s,
+              o.repeat);
+  std::printf("real-time factor    %.0fx, no files written\n", median(rtf));
+  std::printf("cost per tick       %.2f us, no files written\n", median(tick_us));
+  std::printf("bare physics step   %.2f us per tick (the run's torques replayed: ODE alone)\n",
+              median(bare_us));
+  std::printf("tick / bare         %.2fx\n", median(tick_us) / median(bare_us));
+  std::printf("Lua controller      %.1f %% of the run\n", 100 * median(lua_share));
+  std::printf("with log.csv        %.2f us per tick, logging every tick costs %+.1f %%\n",
+              median(logged_us), 100 * (median(logged_us) / median(tick_us) - 1));
   return 0;
 }
 

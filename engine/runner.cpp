@@ -12,6 +12,7 @@
 #include "engine/log_writer.h"
 #include "engine/model_json.h"
 #include "engine/output_dir.h"
+#include "engine/progress.h"
 #include "engine/simulator.h"
 
 namespace scout {
@@ -97,7 +98,7 @@ class Progress {
     const double wall = seconds_since(t0_);
     if (wall < 2.0 || wall - last_ < 0.5) return;
     last_ = wall;
-    std::fprintf(stderr, "\r  t = %6.2f / %.2f s simulated, %.1f s wall", t_s, duration_s, wall);
+    std::fprintf(stderr, "\r%s\033[K", progress_line(t_s, duration_s, wall).c_str());
     shown_ = true;
   }
   ~Progress() {

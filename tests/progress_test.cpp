@@ -1,0 +1,23 @@
+// The progress line of a long run (engine/progress.h).
+#include "engine/progress.h"
+
+#include <gtest/gtest.h>
+
+namespace scout {
+namespace {
+
+TEST(Progress, ABarThePercentTheTimesAndTheEta) {
+  // 45 % done in 9 s of wall time: 11 s to go at that pace.
+  EXPECT_EQ(progress_line(4.5, 10, 9, 20),
+            "[#########-----------]  45 %  t = 4.50 / 10.00 s  ETA 11.0 s");
+}
+
+TEST(Progress, LongEtasInMinutesAndNoneAtTheEnds) {
+  EXPECT_EQ(progress_line(60, 3600, 10, 10),
+            "[----------]   1 %  t = 60.00 / 3600.00 s  ETA 9 min 50 s");
+  EXPECT_EQ(progress_line(0, 10, 1, 4), "[----]   0 %  t = 0.00 / 10.00 s  ");
+  EXPECT_EQ(progress_line(12, 10, 5, 4), "[####] 100 %  t = 12.00 / 10.00 s  ");
+}
+
+}  // namespace
+}  // namespace scout
