@@ -283,7 +283,8 @@ std::string summary_paragraph(const Summary& s, const std::string& out_dir) {
   }
   o << " Motor model " << (s.motor_model ? "on" : "off") << ", slip prevention "
     << (s.slip_prevention ? "on" : "off") << ".";
-  o << " Outputs: " << out_dir << "/log.csv, " << out_dir << "/summary.json.";
+  o << " Outputs: " << out_dir << "/log.csv, " << out_dir << "/summary.json, " << out_dir
+    << "/model.json.";
   return o.str();
 }
 
