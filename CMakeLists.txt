@@ -41,7 +41,7 @@ add_library(scoutsim_engine STATIC
   engine/summary.cpp
   engine/runner.cpp
   engine/leg_pair.cpp engine/turn_metrics.cpp engine/posture.cpp
-  engine/gait_failure.cpp engine/touchdown_metrics.cpp engine/json.cpp engine/output_dir.cpp
+  engine/gait_failure.cpp engine/touchdown_metrics.cpp engine/unison_metrics.cpp engine/json.cpp engine/output_dir.cpp
 )
 
 target_include_directories(scoutsim_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -166,6 +166,7 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
   SummaryRecorder recorder(model);
   TurnRecorder turn(model);
   TouchdownRecorder touchdowns(model);
+  UnisonRecorder unison(model);
   const FailureConfig failure_cfg = failure_config(sc, model);
   FailureState failure;
   check_posture(sc.final_posture, model, sim.state());  // a misspelt leg fails before the run
@@ -194,6 +195,7 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
       recorder.record(sim.last_tick(), cmd);
       turn.record(sim.last_tick(), cmd);
       touchdowns.record(sim.last_tick(), cmd);
+      unison.record(sim.last_tick());
       update_failure(model, failure_cfg, sim.config().control_dt_s, sim.state(), failure);
       if (log && k % log_every == 0) log->write(sim.last_tick(), cmd);
       if (opt.on_tick) opt.on_tick(sim);
@@ -242,6 +244,7 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
   recorder.finish(summary);
   turn.finish(summary.turn);
   summary.touchdown_angles = touchdowns.finish(0.5 * sim.state().t_s);
+  summary.unison = unison.finish(0.5 * sim.state().t_s);
   summary.failure_detection = failure_cfg.detect;
   summary.pitch_limit_deg = failure_cfg.pitch_limit_deg;
   settle_crash_and_posture(sc, model, sim.state(), failure, summary);

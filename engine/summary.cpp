@@ -220,7 +220,8 @@ std::string summary_json(const Summary& s) {
   o << "  \"stopped_at_s\": " << (s.stopped_at_s >= 0 ? json_number(s.stopped_at_s) : "null")
     << ",\n";
   o << "  \"interrupted\": " << (s.interrupted ? "true" : "false") << ",\n";
-  o << turn_json(s.turn) << posture_json(s.posture) << touchdown_json(s.touchdown_angles);
+  o << turn_json(s.turn) << posture_json(s.posture) << touchdown_json(s.touchdown_angles)
+    << unison_json(s.unison);
   o << "  \"touchdowns\": {";
   for (size_t i = 0; i < s.legs.size(); ++i)
     o << (i ? ", " : "") << json_string(s.legs[i].name) << ": " << s.legs[i].touchdowns;

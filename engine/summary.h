@@ -11,6 +11,7 @@
 #include "engine/state.h"
 #include "engine/touchdown_metrics.h"
 #include "engine/turn_metrics.h"
+#include "engine/unison_metrics.h"
 
 namespace scout {
 
@@ -73,6 +74,7 @@ struct Summary {
   std::vector<LegSummary> legs;
   std::vector<TouchdownAngles> touchdown_angles;  // commanded vs achieved, second half
   TurnSummary turn;                               // heading, roll and the turn (3D models)
+  UnisonSummary unison;            // legs in unison (a pronk): touchdown spreads, second half
   PostureResult posture;           // a sequence's final posture (when the scenario states one)
   std::vector<std::string> notes;  // warnings worth a user's attention
 };
