@@ -37,7 +37,7 @@ local TICK_S = 0.001
 local stance_start_s
 local last_stance_s
 local hip_m = {}  -- m, each pair's hip forward of the centre (front +, back -)
-local v_ref = 0   -- m/s, the speed the controller aims at: ramps up to desired_speed_mps
+local v_ref = 0   -- m/s, the speed the controller aims at: moves toward desired_speed_mps
 local vz_lo       -- m/s, vertical speed at the latest lift-off
 
 -- Height of a leg's toe above flat ground, m, from the body's height and pitch and the
@@ -90,7 +90,7 @@ local REQUIRED = {
   "kv_nms_per_m", "thrust_until_deg", "kp_pitch_nm_per_rad", "kd_pitch_nms_per_rad",
   "pitch_d_deg", "predict_gain", "sync_gain", "max_split_deg", "min_split_angle_deg",
   "hip_front_m", "hip_back_m", "contact_margin_m", "kp_nm_per_rad", "kd_nms_per_rad",
-  "sweep_limit_deg",
+  "sweep_limit_deg", "push_fraction",
 }
 
 function C.init(robot, p)
@@ -104,14 +104,19 @@ function C.init(robot, p)
   hip_m.front, hip_m.back = p.hip_front_m, p.hip_back_m
 end
 
-local function stance_torque(robot, leg, p, thrust, pitch_nm)
+-- Early in the ground phase (its first push_fraction, by the previous phase's length)
+-- the legs push and the pitch servo acts; then only the pitch-rate damping, so that
+-- the hip torques sum to nearly zero when the legs unload and both pairs leave together.
+local function stance_torque(robot, leg, p, thrust, pitch_nm, damp_nm, early)
   if leg.leg_angle_rad < -p.sweep_limit_deg * units.deg then return 0 end
+  if not early then return damp_nm end
   local push = leg.leg_angle_rad > p.thrust_until_deg * units.deg and thrust or 0
-  return -push + pitch_nm
+  return -push + pitch_nm + damp_nm
 end
 
 function C.control(robot, cmd, p)
-  v_ref = math.min(p.desired_speed_mps, v_ref + p.accel_mps2 * TICK_S)
+  local step = p.accel_mps2 * TICK_S
+  v_ref = servo.clamp(p.desired_speed_mps, v_ref - step, v_ref + step)
   local down = {}
   local any = false
   for _, leg in ipairs(robot.legs) do
@@ -127,13 +132,15 @@ function C.control(robot, cmd, p)
   local targets, t_td, theta_td = touchdown_angles(robot, p)
   local thrust = p.thrust_nm + p.kv_nms_per_m * (v_ref - robot.vx_mps) +
                  p.k_hop_nms_per_m * (p.liftoff_vz_mps - vz_lo)
-  local pitch_nm = p.kp_pitch_nm_per_rad * (robot.pitch_rad - p.pitch_d_deg * units.deg) +
-                   p.kd_pitch_nms_per_rad * robot.pitch_rate_radps
+  local pitch_nm = p.kp_pitch_nm_per_rad * (robot.pitch_rad - p.pitch_d_deg * units.deg)
+  local damp_nm = p.kd_pitch_nms_per_rad * robot.pitch_rate_radps
+  local early = stance_start_s == nil or
+                robot.t_s - stance_start_s < p.push_fraction * last_stance_s
   for _, leg in ipairs(robot.legs) do
     local target = targets[leg.name]
     cmd.log["target_leg_" .. leg.name .. "_deg"] = target * units.rad
     if down[leg.name] then
-      cmd[leg.name].torque_nm = stance_torque(robot, leg, p, thrust, pitch_nm)
+      cmd[leg.name].torque_nm = stance_torque(robot, leg, p, thrust, pitch_nm, damp_nm, early)
     else
       cmd[leg.name].torque_nm = servo.leg_pd(target, robot, leg, p.kp_nm_per_rad,
                                              p.kd_nms_per_rad)
