@@ -20,13 +20,15 @@
 --         + kp_pitch (theta - pitch_d) + kd_pitch theta_dot,
 -- vz_lo the vertical speed at the previous lift-off, vz_d = liftoff_vz_mps.
 -- v_ref starts at the initial speed and moves toward desired_speed_mps at accel_mps2.
+-- Speed schedule: from fast_from_mps on, <name>_fast replaces <name> where given.
 --
 -- Parameters (units in the names): desired_speed_mps, accel_mps2, k_x_s,
 -- max_correction_m, offset_m, stance_guess_s, k_hop_m_per_mps, max_hop_m,
 -- liftoff_vz_mps, k_hop_nms_per_m, thrust_nm, kv_nms_per_m, thrust_until_deg,
 -- kp_pitch_nm_per_rad, kd_pitch_nms_per_rad, pitch_d_deg, predict_gain, sync_gain,
 -- max_split_deg, min_split_angle_deg, hip_front_m, hip_back_m, contact_margin_m,
--- kp_nm_per_rad, kd_nms_per_rad (flight servo), sweep_limit_deg.
+-- kp_nm_per_rad, kd_nms_per_rad (flight servo), sweep_limit_deg, push_fraction;
+-- optional fast_from_mps and <name>_fast.
 local servo = require("servo")
 local raibert = require("raibert")
 local units = require("units")
@@ -39,6 +41,29 @@ local last_stance_s
 local hip_m = {}  -- m, each pair's hip forward of the centre (front +, back -)
 local v_ref = 0   -- m/s, the speed the controller aims at: moves toward desired_speed_mps
 local vz_lo       -- m/s, vertical speed at the latest lift-off
+
+-- Speed schedule: with the set speed at or above fast_from_mps, a parameter
+-- <name>_fast, when the scenario gives one, stands in for <name>.
+local params            -- the params table of the current tick
+local fast_key = {}     -- name -> "<name>_fast"
+local fast_view = setmetatable({}, {
+  __index = function(_, k)
+    local f = fast_key[k]
+    if not f then
+      f = k .. "_fast"
+      fast_key[k] = f
+    end
+    local v = params[f]
+    if v ~= nil then return v end
+    return params[k]
+  end,
+})
+
+local function scheduled(p)
+  params = p
+  if p.fast_from_mps ~= nil and p.desired_speed_mps >= p.fast_from_mps then return fast_view end
+  return p
+end
 
 -- Height of a leg's toe above flat ground, m, from the body's height and pitch and the
 -- leg's angle and length.
@@ -96,7 +121,11 @@ local REQUIRED = {
 function C.init(robot, p)
   for _, k in ipairs(REQUIRED) do
     assert(type(p[k]) == "number", "missing or non-number parameter " .. k)
+    local f = p[k .. "_fast"]
+    assert(f == nil or type(f) == "number", "parameter " .. k .. "_fast must be a number")
   end
+  assert(p.fast_from_mps == nil or type(p.fast_from_mps) == "number",
+         "parameter fast_from_mps must be a number")
   assert(robot.legs.front and robot.legs.back, "the pronk needs legs (or pairs) 'front' and 'back'")
   last_stance_s = p.stance_guess_s
   v_ref = robot.vx_mps
@@ -114,7 +143,8 @@ local function stance_torque(robot, leg, p, thrust, pitch_nm, damp_nm, early)
   return -push + pitch_nm + damp_nm
 end
 
-function C.control(robot, cmd, p)
+function C.control(robot, cmd, given)
+  local p = scheduled(given)
   local step = p.accel_mps2 * TICK_S
   v_ref = servo.clamp(p.desired_speed_mps, v_ref - step, v_ref + step)
   local down = {}
@@ -146,7 +176,8 @@ function C.control(robot, cmd, p)
                                              p.kd_nms_per_rad)
     end
   end
-  cmd.log.t_td = t_td
+  cmd.log.fast_params = p ~= given
+  cmd.log.time_to_ground_s = t_td
   cmd.log.theta_td_deg = theta_td * units.rad
   cmd.log.desired_speed_mps = p.desired_speed_mps
   cmd.log.v_ref_mps = v_ref

@@ -47,11 +47,16 @@ void expect_pronk(const test::ScenarioRun& r, double desired_mps, double steady_
   EXPECT_NEAR(s.mean_speed_mps, desired_mps, 0.1);  // second half
 }
 
-// The lower test speed, 0.4 m/s (the example starts at 0.6 and slows at
-// 0.05 m/s^2). Measured: 23 phases in the second half, every one in unison (spread at
-// most 5 ms, mean 3.7 ms; 25 ms at lift-off), 14.8 s in unison from 0.087 s, |pitch| <=
-// 4.86 deg, 0.495 m/s (0.095 above the set speed: the tolerance is 0.1).
-TEST(Pronk, PlanarPronksAt0_4) { expect_pronk(run_at("pronk_closed_loop", 0.4), 0.4, 10); }
+// The two test speeds (the example starts at 0.6 m/s and its aim moves at
+// 0.05 m/s^2; from 0.75 m/s on the example's "_fast" values apply). Measured, planar:
+// 0.4 m/s: 23/23 phases in the second half in unison, spread <= 5 ms, 14.8 s in unison
+// from 0.087 s, |pitch| <= 4.86 deg, 0.495 m/s (0.095 above the set speed; the
+// tolerance is 0.1). 0.9 m/s: 22/22, spread <= 2 ms, 14.7 s, |pitch| <= 4.20 deg,
+// 0.900 m/s.
+TEST(Pronk, PlanarPronksAt0_4And0_9) {
+  expect_pronk(run_at("pronk_closed_loop", 0.4), 0.4, 10);
+  expect_pronk(run_at("pronk_closed_loop", 0.9), 0.9, 10);
+}
 
 // The example as it stands, 0.6 m/s. Measured: spread <= 3 ms, 14.9 s in unison,
 // |pitch| <= 4.67 deg, 0.662 m/s.
@@ -70,19 +75,21 @@ TEST(Pronk, PlanarLegsLandNearTheirTouchdownAngles) {
   }
 }
 
-// 3D, the same controller on the pairs, at 0.4 m/s. Measured: 14.8 s in unison,
-// spread <= 5 ms, |pitch| <= 4.48 deg, 0.489 m/s. And the 3D example (0.5 m/s).
-TEST(Pronk, FourLeggedPronksAt0_4AndAtTheExamplesSpeed) {
+// 3D, the same controller on the pairs. Measured: 0.4 m/s: 14.8 s in unison, spread
+// <= 5 ms, |pitch| <= 4.48 deg, 0.489 m/s; 0.9 m/s: 14.6 s, spread <= 3 ms, |pitch| <=
+// 4.92 deg, 0.898 m/s. The 3D example asks 0.5 m/s: 14.9 s, 0.572 m/s.
+TEST(Pronk, FourLeggedPronksAt0_4And0_9) {
   expect_pronk(run_at("pronk_closed_loop_3d", 0.4), 0.4, 10);
+  expect_pronk(run_at("pronk_closed_loop_3d", 0.9), 0.9, 10);
   expect_pronk(test::run_example("pronk_closed_loop_3d"), 0.5, 10);
 }
 
-// Item 5 at the upper test speed. Not met (docs/results.md): planar, at 0.9
-// m/s the body touches the ground at 4.7 s (at 0.8 m/s the pitch passes the bound at
-// 4.7 s); 3D, at 0.9 m/s a front leg lands 38 deg behind its hip at 2.9 s.
-TEST(Pronk, DISABLED_PronksAt0_9PlanarAnd3d) {
-  expect_pronk(run_at("pronk_closed_loop", 0.9), 0.9, 10);
-  expect_pronk(run_at("pronk_closed_loop_3d", 0.9), 0.9, 10);
+// Where item 5 is not met (docs/results.md). Measured: at 0.3 m/s, planar, a front leg
+// lands 40 deg behind its hip at 8.1 s (35.6 deg at 7.3 s in 3D); in 3D at 0.6 and 0.7
+// m/s a front leg lands 37-39 deg behind at 3.4 s, at 0.8 m/s 18 deg behind at 12.2 s.
+TEST(Pronk, DISABLED_PronksAt0_3AndIn3dAt0_6To0_8) {
+  expect_pronk(run_at("pronk_closed_loop", 0.3), 0.3, 10);
+  for (double v : {0.3, 0.6, 0.7, 0.8}) expect_pronk(run_at("pronk_closed_loop_3d", v), v, 10);
 }
 
 }  // namespace
