@@ -80,12 +80,23 @@ void read_initial(lua::Table t, Scenario& s) {
     if (!valid_start_height(p.height_m))
       t.fail("height_m", "must be > 0 and at most 100 (m, the body centre above the ground)");
   }
-  p.pitch_rad = t.number_or("pitch_deg", 0.0) * kRad;
-  p.vx_mps = t.number_or("vx_mps", 0.0);
+  // A start far outside these (a hip at 1e308 deg) is no pose at all: ODE aborts on it.
+  for (const char* name : {"pitch_deg", "vx_mps"}) {
+    std::string error;
+    if (t.has(name) &&
+        !set_scenario_value(s, std::string("initial.") + name, t.number(name), error))
+      t.fail(name, field_message(error));
+  }
   p.vy_mps = t.number_or("vy_mps", 0.0);
+  if (!(std::abs(p.vy_mps) <= 100)) t.fail("vy_mps", "must be from -100 to 100 (m/s)");
+  if (!(std::abs(p.x_m) <= 1e6)) t.fail("x_m", "must be from -1e6 to 1e6 (m)");
   if (t.has("hip_deg")) {
     lua::Table hips = t.table("hip_deg");
-    for (const std::string& leg : hips.keys()) s.initial_hip_deg[leg] = hips.number(leg);
+    for (const std::string& leg : hips.keys()) {
+      s.initial_hip_deg[leg] = hips.number(leg);
+      if (!(std::abs(s.initial_hip_deg[leg]) <= 180))
+        hips.fail(leg, "must be from -180 to 180 (deg)");
+    }
   }
   reject_undocumented(t, "initial");
 }

@@ -89,7 +89,8 @@ local function mean_angle_rad(robot, p, l_m)
   local speed = robot.vx_mps
   local offset = servo.clamp(p.k_x_s * (speed - v_ref), -p.max_correction_m,
                              p.max_correction_m) + p.offset_m +
-                 servo.clamp(p.k_hop_m_per_mps * (p.liftoff_vz_mps - vz_lo), -p.max_hop_m, p.max_hop_m)
+                 servo.clamp(p.k_hop_m_per_mps * (p.liftoff_vz_mps - vz_lo), -p.max_hop_m,
+                             p.max_hop_m)
   local x = raibert.toe_ahead_m(speed, last_stance_s, offset)
   return raibert.leg_angle_rad(x, l_m)
 end
@@ -136,7 +137,7 @@ end
 -- Early in the ground phase (its first push_fraction, by the previous phase's length)
 -- the legs push and the pitch servo acts; then only the pitch-rate damping, so that
 -- the hip torques sum to nearly zero when the legs unload and both pairs leave together.
-local function stance_torque(robot, leg, p, thrust, pitch_nm, damp_nm, early)
+local function stance_torque(leg, p, thrust, pitch_nm, damp_nm, early)
   if leg.leg_angle_rad < -p.sweep_limit_deg * units.deg then return 0 end
   if not early then return damp_nm end
   local push = leg.leg_angle_rad > p.thrust_until_deg * units.deg and thrust or 0
@@ -170,7 +171,7 @@ function C.control(robot, cmd, given)
     local target = targets[leg.name]
     cmd.log["target_leg_" .. leg.name .. "_deg"] = target * units.rad
     if down[leg.name] then
-      cmd[leg.name].torque_nm = stance_torque(robot, leg, p, thrust, pitch_nm, damp_nm, early)
+      cmd[leg.name].torque_nm = stance_torque(leg, p, thrust, pitch_nm, damp_nm, early)
     else
       cmd[leg.name].torque_nm = servo.leg_pd(target, robot, leg, p.kp_nm_per_rad,
                                              p.kd_nms_per_rad)

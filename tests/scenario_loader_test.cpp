@@ -232,6 +232,17 @@ TEST(ScenarioLoader, InitialHeightBelowTheGroundIsRefused) {
   EXPECT_NE(error.find("must be > 0 and at most 100"), std::string::npos) << error;
 }
 
+TEST(ScenarioLoader, AStartNoPoseCanHaveIsRefused) {
+  // Found by the mutation test: a hip at 1e308 deg made ODE abort the process.
+  const std::string hip = load_error("huge_hip.lua");
+  EXPECT_NE(hip.find("huge_hip.lua"), std::string::npos) << hip;
+  EXPECT_NE(hip.find("initial.hip_deg.front"), std::string::npos) << hip;
+  EXPECT_NE(hip.find("from -180 to 180"), std::string::npos) << hip;
+  const std::string pitch = load_error("huge_pitch.lua");
+  EXPECT_NE(pitch.find("initial.pitch_deg"), std::string::npos) << pitch;
+  EXPECT_NE(pitch.find("from -180 to 180"), std::string::npos) << pitch;
+}
+
 TEST(ScenarioLoader, MissingControllerIsNamed) {
   const std::string error = load_error("missing_controller.lua");
   EXPECT_NE(error.find("controller script 'scripts/no_such_controller.lua' not found"),
