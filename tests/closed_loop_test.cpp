@@ -260,6 +260,42 @@ TEST(ClosedLoop, Fig2_27StanceTorqueTracksSpeedUntilTheMotorSaturates) {
   EXPECT_LT(asked, 2 * applied);  // both negative: asked at least twice the applied push
 }
 
+TEST(ClosedLoop, Fig2_29TheJumpCycleUsesTheC2n1ValuesOnceAndTheBoundGoesOn) {
+  // The mechanism of Fig. 2-29 (the +9 cm apex is not reproduced: docs/results.md).
+  // From the first front lift-off after 5 s, one cycle with the C2,n-1 stance torques
+  // (-20 / -50 N m), then C2 again, without a failure.
+  const ScenarioRun& r = run_example("jump");
+  EXPECT_FALSE(r.summary.crashed) << r.summary.crash_reason;
+  const Csv& log = r.log;
+  const size_t t = log.column("t"), jumping = log.column("ctl_jumping");
+  double first = -1, last = -1;
+  for (const auto& row : log.rows)
+    if (row[jumping] != 0) {
+      if (first < 0) first = row[t];
+      last = row[t];
+    }
+  ASSERT_GT(first, 5.0);
+  EXPECT_LT(first, 5.4);
+  EXPECT_LT(last - first, 0.45);  // one cycle (C2's period is about 0.3 s)
+  const size_t front = log.column("front_cmd_nm"), back = log.column("back_cmd_nm"),
+               front_st = log.column("front_stance"), back_st = log.column("back_stance");
+  int front_stance = 0, back_stance = 0;
+  for (const auto& row : log.rows) {
+    if (row[jumping] == 0) continue;
+    if (row[front_st] != 0) {
+      ++front_stance;
+      EXPECT_DOUBLE_EQ(row[front], -20) << "t = " << row[t];
+    }
+    if (row[back_st] != 0) {
+      ++back_stance;
+      EXPECT_DOUBLE_EQ(row[back], -50) << "t = " << row[t];
+    }
+  }
+  EXPECT_GT(front_stance, 30);  // ms: a whole stance of each pair in the cycle
+  EXPECT_GT(back_stance, 30);
+  EXPECT_GT(speed_between(log, 7.0, r.summary.sim_time_s), 0.8);
+}
+
 // Not reproduced (docs/results.md): the pitch-control machine fails within a second of
 // taking over from the C1 start.
 TEST(ClosedLoop, DISABLED_Fig2_30PitchNear5DegreesAndSpeedError025) {
