@@ -26,6 +26,7 @@ add_library(scoutsim_engine STATIC
   engine/progress.cpp
   engine/model.cpp
   engine/model_fields.cpp
+  engine/model_override.cpp
   engine/reference_text.cpp
   engine/param.cpp
   engine/scenario.cpp

@@ -20,6 +20,7 @@
 #include "bindings/scenario_loader.h"
 #include "engine/bare_physics.h"
 #include "engine/error.h"
+#include "engine/model_override.h"
 #include "engine/runner.h"
 #include "engine/stance_check.h"
 #include "render/camera.h"
@@ -124,7 +125,8 @@ void apply_sets(Scenario& sc, const std::vector<std::string>& sets) {
     if (!set_scenario_value(sc, s.substr(0, eq), parse_value(s.substr(eq + 1)), error)) {
       std::string known;
       for (const std::string& n : settable_names(sc)) known += (known.empty() ? "" : ", ") + n;
-      throw UsageError("--set " + s + ": " + error + " (settable: " + known + ")");
+      throw UsageError("--set " + s + ": " + error + " (settable: " + known +
+                       ", and model.<field> for any model field, docs/model_reference.md)");
     }
   }
 }
@@ -143,8 +145,20 @@ Loaded load(const Options& o) {
   if (o.scenario.empty()) throw UsageError(o.command + " needs a SCENARIO file");
   Loaded l;
   l.scenario = load_scenario(o.scenario);
-  apply_sets(l.scenario, o.sets);
+  std::vector<std::string> scenario_sets, model_sets;
+  for (const std::string& set : o.sets)
+    (set.rfind(kModelPrefix, 0) == 0 ? model_sets : scenario_sets).push_back(set);
+  apply_sets(l.scenario, scenario_sets);
   l.model = load_model(l.scenario.model_path, l.scenario.model_path);
+  for (const std::string& set : model_sets) {
+    const size_t eq = set.find('=');
+    if (eq == std::string::npos) throw UsageError("--set needs NAME=VALUE (got '" + set + "')");
+    try {
+      set_model_value(l.model, set.substr(6, eq - 6), parse_value(set.substr(eq + 1)));
+    } catch (const ModelError& e) {
+      throw UsageError(std::string("--set ") + e.what());
+    }
+  }
   l.controller = make_lua_controller(l.scenario.controller_path, l.scenario.params,
                                      static_cast<long long>(l.scenario.seed));
   return l;

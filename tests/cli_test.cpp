@@ -126,6 +126,36 @@ TEST(Cli, SetChangesAParameter) {
             std::string::npos);
 }
 
+TEST(Cli, SetChangesAModelValueCheckedAsTheModelFileIs) {
+  const std::string dir = test::temp_dir("cli_model_set");
+  // The back pair's pretension 175 -> 150 N changes the run (the log differs) ...
+  ASSERT_EQ(
+      scoutsim("run examples/bound_open_loop.lua --duration 2 --quiet --out " + dir + "/a").code,
+      0);
+  const CliResult b = scoutsim("run examples/bound_open_loop.lua --duration 2 --quiet --out " +
+                               dir + "/b --set model.legs.back.spring.pretension_n=150");
+  ASSERT_EQ(b.code, 0) << b.out;
+  EXPECT_NE(test::read_file(dir + "/a/log.csv"), test::read_file(dir + "/b/log.csv"));
+  // ... and a pair's name sets both its legs on the 3D model.
+  EXPECT_EQ(
+      scoutsim("check examples/bound_3d.lua --set model.legs.back.spring.pretension_n=150").code,
+      0);
+  // Bad values get the loader's bounds, and unknown names say what is wrong.
+  const CliResult neg =
+      scoutsim("run examples/bound_open_loop.lua --set model.legs.back.spring.pretension_n=-5");
+  EXPECT_EQ(neg.code, 2);
+  EXPECT_TRUE(has(neg, "legs[2].spring.pretension_n' must be zero or positive (got -5)"))
+      << neg.out;
+  const CliResult leg =
+      scoutsim("run examples/bound_open_loop.lua --set model.legs.middle.spring.pretension_n=1");
+  EXPECT_TRUE(has(leg, "has no leg or pair 'middle'")) << leg.out;
+  const CliResult field = scoutsim("run examples/bound_open_loop.lua --set model.body.mass=25");
+  EXPECT_TRUE(has(field, "a model has no field 'body.mass'")) << field.out;
+  const CliResult word =
+      scoutsim("run examples/bound_open_loop.lua --set model.body.mass_kg=heavy");
+  EXPECT_TRUE(has(word, "'model.body.mass_kg' needs a number")) << word.out;
+}
+
 TEST(Cli, BadUsageExitsTwoAndSaysWhy) {
   CliResult r = scoutsim("run examples/bound_open_loop.lua --bogus");
   EXPECT_EQ(r.code, 2);
