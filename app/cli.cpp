@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -154,7 +155,8 @@ Loaded load(const Options& o) {
     const size_t eq = set.find('=');
     if (eq == std::string::npos) throw UsageError("--set needs NAME=VALUE (got '" + set + "')");
     try {
-      set_model_value(l.model, set.substr(6, eq - 6), parse_value(set.substr(eq + 1)));
+      const size_t from = std::strlen(kModelPrefix);
+      set_model_value(l.model, set.substr(from, eq - from), parse_value(set.substr(eq + 1)));
     } catch (const ModelError& e) {
       throw UsageError(std::string("--set ") + e.what());
     }
@@ -369,15 +371,12 @@ double median(std::vector<double> v) {
 }
 
 // The run's applied hip torques, tick by tick: what the bare physics loop replays.
-std::vector<std::vector<double>> applied_torques(const Options& o) {
-  Loaded l = load(o);
+std::vector<std::vector<double>> applied_torques(Loaded& l) {
   std::vector<std::vector<double>> torques;
   RunOptions ro;
   ro.write_files = false;
   ro.on_tick = [&](const Simulator& sim) {
-    std::vector<double> t;
-    for (const LegState& leg : sim.last_tick().legs) t.push_back(leg.applied_nm);
-    torques.push_back(std::move(t));
+    torques.push_back(applied_torques_nm(sim.last_tick()));
   };
   const Summary s = run_scenario(l.scenario, l.model, *l.controller, ro);
   if (!s.error.empty()) throw Error(s.error);
@@ -391,7 +390,10 @@ int cmd_bench(const Options& o) {
       (std::filesystem::temp_directory_path() / ("scoutsim_bench_" + std::to_string(getpid())))
           .string();
   const ScratchDir scratch{log_dir};
-  const std::vector<std::vector<double>> torques = applied_torques(o);
+  Loaded replayed = load(o);
+  const std::vector<std::vector<double>> torques = applied_torques(replayed);
+  // The bare loop starts where the run does: the scenario's pose and ground.
+  const Simulator start = make_simulator(replayed.scenario, replayed.model);
   for (int r = 0; r < o.repeat; ++r) {
     for (const bool logging : {false, true}) {
       Loaded l = load(o);
@@ -407,12 +409,10 @@ int cmd_bench(const Options& o) {
       rtf.push_back(s.real_time_factor);
       lua_share.push_back(s.controller_time_fraction);
     }
-    Loaded l = load(o);
-    const Simulator sim = make_simulator(l.scenario, l.model);
     const int steps = static_cast<int>(std::lround(0.001 / last.physics_dt_s));
     const BareRun bare =
-        run_bare_physics(l.model, sim.config().initial, sim.physics().ground_friction(), torques,
-                         steps, last.physics_dt_s);
+        run_bare_physics(replayed.model, start.config().initial, start.physics().ground_friction(),
+                         torques, steps, last.physics_dt_s);
     bare_us.push_back(1e6 * bare.wall_s / torques.size());
   }
   std::printf("scenario            %s\n", o.scenario.c_str());

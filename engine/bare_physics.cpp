@@ -2,9 +2,14 @@
 
 #include <chrono>
 
-#include "engine/state.h"
-
 namespace scout {
+
+std::vector<double> applied_torques_nm(const State& tick) {
+  std::vector<double> t;
+  t.reserve(tick.legs.size());
+  for (const LegState& leg : tick.legs) t.push_back(leg.applied_nm);
+  return t;
+}
 
 BareRun run_bare_physics(const Model& model, const InitialPose& pose, double ground_friction,
                          const std::vector<std::vector<double>>& torque_nm, int steps_per_tick,

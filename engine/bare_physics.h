@@ -9,6 +9,7 @@
 
 #include "engine/model.h"
 #include "engine/physics.h"
+#include "engine/state.h"
 
 namespace scout {
 
@@ -18,6 +19,9 @@ struct BareRun {
   double final_x_m = 0;  // m, body position at the end (to check the replay)
   double final_pitch_rad = 0;
 };
+
+// A tick's applied hip torque per leg, N m (what the bare loop replays for it).
+std::vector<double> applied_torques_nm(const State& tick);
 
 // torque_nm[k][i]: hip torque of leg i over tick k, held for steps_per_tick steps of
 // dt_s each.

@@ -68,7 +68,7 @@ void SummaryRecorder::finish(Summary& out) const {
   if (window_.empty()) return;
   const double t_from = steady_window_start_s(window_.samples().back().t_s);
   out.distance_m = window_.samples().back().x_m - first_x_m_;
-  steady_figures(out);
+  steady_figures(out, t_from);
   cycle_figures(out, t_from);
   out.has_desired_speed = has_desired_;
   out.legs.clear();
@@ -76,9 +76,8 @@ void SummaryRecorder::finish(Summary& out) const {
 }
 
 // Speed, pitch, height and speed error over the steady window.
-void SummaryRecorder::steady_figures(Summary& out) const {
+void SummaryRecorder::steady_figures(Summary& out, double t_half) const {
   const double t_end = window_.samples().back().t_s;
-  const double t_half = steady_window_start_s(t_end);
   std::vector<double> t, x, pitch;
   for (const Sample& w : window_.samples())
     if (w.t_s >= t_half) {

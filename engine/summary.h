@@ -111,7 +111,7 @@ class SummaryRecorder {
     double start_s, start_x_m, peak_height_m;
   };
   void track_cycle(const State& s, bool touchdown);
-  void steady_figures(Summary& out) const;
+  void steady_figures(Summary& out, double t_from_s) const;
   void cycle_figures(Summary& out, double t_from_s) const;
   LegSummary leg_summary(size_t i, double t_from_s) const;
 

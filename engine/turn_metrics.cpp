@@ -30,7 +30,7 @@ double amplitude_between(const Samples& roll, double t0, double t1) {
 }  // namespace
 
 TurnRecorder::TurnRecorder(const Model& model)
-    : planar_(model.planar), steady_(kSteadyWindowS + 1.0), recent_(1.1) {}
+    : planar_(model.planar), steady_(kSteadyWindowS + 1.0) {}
 
 void TurnRecorder::record(const State& s, const Command& cmd) {
   if (planar_) return;
@@ -62,11 +62,11 @@ void TurnRecorder::record(const State& s, const Command& cmd) {
 // the run's last tick); the 90-degree mark may come after the turn ends.
 void TurnRecorder::track_turn(const Mark& now, bool turning, const Roll& roll) {
   if (turn_ == Turn::before) {
-    recent_.push(roll);
     if (!turning) return;
     turn_ = Turn::during;
     start_ = end_ = now;
-    turn_roll_.assign(recent_.samples().begin(), recent_.samples().end());
+    for (const Roll& r : steady_.samples())  // (already holds this tick's)
+      if (r.t_s >= now.t_s - 1.0) turn_roll_.push_back(r);
   } else if (turn_ == Turn::during) {
     turn_roll_.push_back(roll);
     end_ = now;

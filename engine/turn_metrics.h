@@ -56,8 +56,7 @@ class TurnRecorder {
   double first_heading_deg_ = 0, first_lateral_m_ = 0;
   double last_heading_deg_ = 0, last_lateral_m_ = 0;
   double max_abs_roll_deg_ = 0;
-  TimeWindow<Roll> steady_;  // for the roll amplitude over the steady window
-  TimeWindow<Roll> recent_;  // the last second: the roll before the turn
+  TimeWindow<Roll> steady_;  // the roll over the steady window, and the second before a turn
   Turn turn_ = Turn::before;
   Mark start_, end_, at_90_;
   bool reached_90_ = false;

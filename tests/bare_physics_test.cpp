@@ -20,9 +20,7 @@ TEST(BarePhysics, ReplayingARunsTorquesRetracesTheRun) {
   ro.write_files = false;
   double x = 0, pitch = 0;
   ro.on_tick = [&](const Simulator& sim) {
-    std::vector<double> t;
-    for (const LegState& leg : sim.last_tick().legs) t.push_back(leg.applied_nm);
-    torques.push_back(t);
+    torques.push_back(applied_torques_nm(sim.last_tick()));
     x = sim.state().body.pos_m.x();
     pitch = sim.state().body.pitch_rad;
   };
