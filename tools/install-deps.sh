@@ -11,6 +11,10 @@ packages=(
   chromium                             # the view page's browser test (headless)
   python3 python3-matplotlib python3-numpy              # plots (tools/plot.py)
   lua-check                            # luacheck over scripts/ and examples/ (a test)
+  pybind11-dev python3-dev             # the Python module (bindings/python)
+  libnlopt-cxx-dev                     # scoutsim tune (NLopt)
+  python3-distributed                  # sweeps on a Dask cluster (and its test)
+  valgrind                             # tools/ benchmarks (callgrind)
 )
 
 missing=()
