@@ -48,7 +48,8 @@ std::vector<std::string> LogWriter::state_columns(const Model& model) {
   return cols;
 }
 
-LogWriter::LogWriter(const std::string& path, const Model& model) : path_(path), model_(model) {
+LogWriter::LogWriter(const std::string& path, const Model& model)
+    : path_(path), model_(model), n_columns_(state_columns(model).size()) {
   file_ = std::fopen(path.c_str(), "w");
   if (!file_) throw OutputError("cannot write " + path + ": " + std::strerror(errno));
 }
@@ -71,6 +72,7 @@ void LogWriter::put_text(const std::string& text) {
 }
 
 void LogWriter::flush() {
+  drain();
   if (file_ && std::fflush(file_) != 0) fail();
 }
 
@@ -88,6 +90,10 @@ void LogWriter::header(const Command& cmd) {
   // Sorted: a script's table order is not stable from one process to the next.
   for (const auto& ch : cmd.channels) channels_.push_back(ch.first);
   std::sort(channels_.begin(), channels_.end());
+  channel_at_.assign(channels_.size(), 0);
+  // Rows go into pending_ until it holds kDrainBytes: one more row always fits.
+  pending_ =
+      std::make_unique<char[]>(kDrainBytes + (n_columns_ + channels_.size()) * kMaxValueChars);
   std::string line;
   for (const std::string& c : state_columns(model_)) line += c + ",";
   for (const std::string& c : channels_) line += "ctl_" + c + ",";
@@ -98,108 +104,167 @@ void LogWriter::header(const Command& cmd) {
 
 // Six decimals, trailing zeros dropped: 1e-6 of every unit logged (m, deg, N m, s)
 // is below anything the simulation resolves, and integer formatting is several
-// times cheaper than a general floating-point conversion on the 1 kHz path.
-void LogWriter::put(double v) {
-  if (!std::isfinite(v) || std::abs(v) >= 1e12) {
-    char buf[32];
-    auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 8);
-    row_.append(buf, res.ptr);
-    row_ += ',';
-    return;
+// times cheaper than a general floating-point conversion on the 1 kHz path. Values
+// are written straight into the buffer (at most kMaxValueChars each), which write()
+// sized for the whole row.
+namespace {
+
+// "00" to "99": two digits per table look-up.
+struct DigitPairs {
+  char text[200];
+  constexpr DigitPairs() : text() {
+    for (int i = 0; i < 100; ++i) {
+      text[2 * i] = static_cast<char>('0' + i / 10);
+      text[2 * i + 1] = static_cast<char>('0' + i % 10);
+    }
   }
-  const bool negative = v < 0;
-  const auto micro = static_cast<unsigned long long>(std::llround(std::abs(v) * 1e6));
-  const unsigned long long whole = micro / 1000000, frac = micro % 1000000;
-  char buf[40];
-  char* p = buf;
-  if (negative && micro != 0) *p++ = '-';
-  p = std::to_chars(p, buf + sizeof buf, whole).ptr;
-  if (frac != 0) {
-    char digits[6];
-    unsigned long long f = frac;
-    for (int i = 5; i >= 0; --i, f /= 10) digits[i] = static_cast<char>('0' + f % 10);
-    int n = 6;
-    while (digits[n - 1] == '0') --n;
-    *p++ = '.';
-    for (int i = 0; i < n; ++i) *p++ = digits[i];
-  }
-  row_.append(buf, p);
-  row_ += ',';
+};
+constexpr DigitPairs kPairs;
+
+char* put_pair(char* p, unsigned v) {  // v < 100, two digits
+  std::memcpy(p, kPairs.text + 2 * v, 2);
+  return p + 2;
 }
 
-void LogWriter::put_int(long v) {
-  char buf[24];
-  auto res = std::to_chars(buf, buf + sizeof buf, v);
-  row_.append(buf, res.ptr);
-  row_ += ',';
+char* put_whole(char* p, unsigned long long v) {
+  if (v < 10) {
+    *p++ = static_cast<char>('0' + v);
+    return p;
+  }
+  if (v < 100) return put_pair(p, static_cast<unsigned>(v));
+  return std::to_chars(p, p + 24, v).ptr;
+}
+
+}  // namespace
+
+char* LogWriter::put(char* p, double v) {
+  const double a = std::abs(v);
+  if (!(a < 1e12)) {  // also NaN and infinities
+    p = std::to_chars(p, p + kMaxValueChars, v, std::chars_format::general, 8).ptr;
+    *p++ = ',';
+    return p;
+  }
+  // llround(a * 1e6), without the libm call: the truncation's remainder is exact.
+  const double scaled = a * 1e6;
+  auto micro = static_cast<unsigned long long>(scaled);
+  if (scaled - static_cast<double>(micro) >= 0.5) ++micro;
+  if (v < 0 && micro != 0) *p++ = '-';
+  p = put_whole(p, micro / 1000000);
+  if (const auto frac = static_cast<unsigned>(micro % 1000000)) {
+    *p++ = '.';
+    p = put_pair(p, frac / 10000);
+    p = put_pair(p, frac / 100 % 100);
+    p = put_pair(p, frac % 100);
+    while (p[-1] == '0') --p;  // trailing zeros dropped (frac != 0: a digit stays)
+  }
+  *p++ = ',';
+  return p;
+}
+
+char* LogWriter::put_int(char* p, long v) {
+  if (v >= 0 && v < 10) {
+    *p++ = static_cast<char>('0' + v);
+  } else {
+    p = std::to_chars(p, p + kMaxValueChars, v).ptr;
+  }
+  *p++ = ',';
+  return p;
+}
+
+void LogWriter::drain() {
+  if (pending_bytes_ == 0) return;
+  if (!file_) throw OutputError("cannot write " + path_ + ": an earlier write failed");
+  errno = 0;
+  if (std::fwrite(pending_.get(), 1, pending_bytes_, file_) != pending_bytes_) fail();
+  pending_bytes_ = 0;
 }
 
 void LogWriter::write(const State& s, const Command& cmd) {
   if (!header_done_) header(cmd);
-  row_.clear();
+  char* const row = pending_.get() + pending_bytes_;  // room for a row: see header()
+  char* p = row;
   const BodyState& b = s.body;
-  put(s.t_s);
-  put(b.pos_m.x());
-  put(-b.pos_m.z());
-  put(b.pos_m.y());
-  put(b.vel_mps.x());
-  put(b.vel_mps.y());
-  put(b.forward_speed_mps);
-  put(b.pitch_rad * kDeg);
-  put(b.pitch_rate_radps * kDeg);
-  put(b.roll_rad * kDeg);
-  put(b.yaw_rad * kDeg);
-  put_int(s.body_contact);
-  put(b.geo_speed_mps);
-  put(b.geo_accel_mps2);
-  put(b.newton_accel_mps2);
-  put(b.sensed_pitch_rad * kDeg);
-  put(b.sensed_height_m);
-  put(b.sensed_speed_mps);
+  p = put(p, s.t_s);
+  p = put(p, b.pos_m.x());
+  p = put(p, -b.pos_m.z());
+  p = put(p, b.pos_m.y());
+  p = put(p, b.vel_mps.x());
+  p = put(p, b.vel_mps.y());
+  p = put(p, b.forward_speed_mps);
+  p = put(p, b.pitch_rad * kDeg);
+  p = put(p, b.pitch_rate_radps * kDeg);
+  p = put(p, b.roll_rad * kDeg);
+  p = put(p, b.yaw_rad * kDeg);
+  p = put_int(p, s.body_contact);
+  p = put(p, b.geo_speed_mps);
+  p = put(p, b.geo_accel_mps2);
+  p = put(p, b.newton_accel_mps2);
+  p = put(p, b.sensed_pitch_rad * kDeg);
+  p = put(p, b.sensed_height_m);
+  p = put(p, b.sensed_speed_mps);
   for (const LegState& l : s.legs) {
-    put(l.hip_angle_rad * kDeg);
-    put(l.hip_rate_radps * kDeg);
-    put(l.leg_angle_rad * kDeg);
-    put(l.length_m);
-    put(l.length_rate_mps);
-    put(l.spring_force_n);
-    put_int(static_cast<int>(l.sensor.phase));
-    put_int(in_stance(l.sensor.phase));
-    put(l.command_nm);
-    put(l.after_slip_nm);
-    put(l.applied_nm);
-    put(std::isfinite(l.slip_bounds.lo_nm) ? l.slip_bounds.lo_nm : -1e9);
-    put(std::isfinite(l.slip_bounds.hi_nm) ? l.slip_bounds.hi_nm : 1e9);
-    put(l.motor_bounds.lo_nm);
-    put(l.motor_bounds.hi_nm);
-    put_int(l.slip_clipped);
-    put_int(l.motor_clipped);
-    put_int(l.toe_contact);
-    put(l.toe_slip_mps);
-    put_int(l.true_slip);
-    put(l.hip_accel_radps2);
-    put(l.geo_speed_mps);
-    put(l.geo_accel_mps2);
-    put_int(l.detect.by_hip_rate);
-    put_int(l.detect.by_acceleration);
-    put_int(l.detect.recovering);
-    put(l.recovery_bounds.lo_nm);
-    put(l.recovery_bounds.hi_nm);
-    put(l.sensed_hip_rad * kDeg);
-    put(l.sensed_length_m);
+    p = put(p, l.hip_angle_rad * kDeg);
+    p = put(p, l.hip_rate_radps * kDeg);
+    p = put(p, l.leg_angle_rad * kDeg);
+    p = put(p, l.length_m);
+    p = put(p, l.length_rate_mps);
+    p = put(p, l.spring_force_n);
+    p = put_int(p, static_cast<int>(l.sensor.phase));
+    p = put_int(p, in_stance(l.sensor.phase));
+    p = put(p, l.command_nm);
+    p = put(p, l.after_slip_nm);
+    p = put(p, l.applied_nm);
+    p = put(p, std::isfinite(l.slip_bounds.lo_nm) ? l.slip_bounds.lo_nm : -1e9);
+    p = put(p, std::isfinite(l.slip_bounds.hi_nm) ? l.slip_bounds.hi_nm : 1e9);
+    p = put(p, l.motor_bounds.lo_nm);
+    p = put(p, l.motor_bounds.hi_nm);
+    p = put_int(p, l.slip_clipped);
+    p = put_int(p, l.motor_clipped);
+    p = put_int(p, l.toe_contact);
+    p = put(p, l.toe_slip_mps);
+    p = put_int(p, l.true_slip);
+    p = put(p, l.hip_accel_radps2);
+    p = put(p, l.geo_speed_mps);
+    p = put(p, l.geo_accel_mps2);
+    p = put_int(p, l.detect.by_hip_rate);
+    p = put_int(p, l.detect.by_acceleration);
+    p = put_int(p, l.detect.recovering);
+    p = put(p, l.recovery_bounds.lo_nm);
+    p = put(p, l.recovery_bounds.hi_nm);
+    p = put(p, l.sensed_hip_rad * kDeg);
+    p = put(p, l.sensed_length_m);
   }
-  for (const std::string& name : channels_) {
-    double v = NAN;
-    for (const auto& ch : cmd.channels)
-      if (ch.first == name) v = ch.second;
-    put(v);
-  }
+  for (size_t c = 0; c < channels_.size(); ++c) p = put(p, channel_value(cmd, c));
+  note_dropped(cmd);
+  p[-1] = '\n';
+  pending_bytes_ += static_cast<size_t>(p - row);
+  if (pending_bytes_ >= kDrainBytes) drain();
+}
+
+// The value of log column channels_[c] in this tick's channels (NaN when the script
+// did not write it). A table's order is stable within a run, so the channel is
+// usually where it was last time: that is tried first.
+double LogWriter::channel_value(const Command& cmd, size_t c) {
+  const std::string& name = channels_[c];
+  size_t& at = channel_at_[c];
+  if (at < cmd.channels.size() && cmd.channels[at].first == name) return cmd.channels[at].second;
+  for (size_t j = 0; j < cmd.channels.size(); ++j)
+    if (cmd.channels[j].first == name) {
+      at = j;
+      return cmd.channels[j].second;
+    }
+  at = kNotFound;
+  return NAN;
+}
+
+void LogWriter::note_dropped(const Command& cmd) {
+  size_t found = 0;
+  for (const size_t at : channel_at_) found += at != kNotFound;
+  if (found == cmd.channels.size()) return;  // every channel is a column
   for (const auto& ch : cmd.channels)
     if (std::find(channels_.begin(), channels_.end(), ch.first) == channels_.end() &&
         std::find(dropped_.begin(), dropped_.end(), ch.first) == dropped_.end())
       dropped_.push_back(ch.first);
-  row_.back() = '\n';
-  put_text(row_);
 }
 
 }  // namespace scout

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,11 +31,22 @@ class LogWriter {
   const std::vector<std::string>& dropped_channels() const { return dropped_; }
   static std::vector<std::string> state_columns(const Model& model);
 
+  // Writes v as log.csv does, followed by a comma; returns the end. Six decimals with
+  // trailing zeros dropped (round half away from zero at 1e-6), or 8 significant
+  // digits for |v| >= 1e12, nan and inf. Writes at most kMaxValueChars characters.
+  static char* put(char* p, double v);
+  static char* put_int(char* p, long v);
+  static constexpr size_t kMaxValueChars = 32;  // one formatted value and its comma
+
  private:
+  static constexpr size_t kDrainBytes = 1 << 16;  // rows are written in chunks this size
+  static constexpr size_t kNotFound = static_cast<size_t>(-1);
+
   void header(const Command& cmd);
-  void put(double v);
-  void put_int(long v);
+  double channel_value(const Command& cmd, size_t column);
+  void note_dropped(const Command& cmd);
   void put_text(const std::string& text);
+  void drain();  // writes the pending rows
   [[noreturn]] void fail();
 
   std::string path_;
@@ -42,8 +54,11 @@ class LogWriter {
   const Model& model_;
   std::vector<std::string> channels_;
   std::vector<std::string> dropped_;
+  size_t n_columns_ = 0;            // state columns (the channels come after)
+  std::vector<size_t> channel_at_;  // where each channel was in the last tick's list
   bool header_done_ = false;
-  std::string row_;
+  std::unique_ptr<char[]> pending_;  // formatted rows not yet handed to the file
+  size_t pending_bytes_ = 0;
 };
 
 }  // namespace scout

@@ -63,6 +63,22 @@ double restitution_damping(double stiffness_npm, double mass_kg, double restitut
   return 2.0 * zeta * std::sqrt(stiffness_npm * mass_kg);
 }
 
+// Removes what round-off put out of the x-y plane: z position and speed, angular
+// speed about x and y, and the rotation's x and y parts (the nearest rotation about
+// z: for a unit q = (w, x, y, z), (w, 0, 0, z) normalised is that rotation exactly).
+void keep_in_plane(dBodyID body) {
+  const dReal* x = dBodyGetPosition(body);
+  dBodySetPosition(body, x[0], x[1], 0);
+  const dReal* v = dBodyGetLinearVel(body);
+  dBodySetLinearVel(body, v[0], v[1], 0);
+  const dReal* w = dBodyGetAngularVel(body);
+  dBodySetAngularVel(body, 0, 0, w[2]);
+  const dReal* q = dBodyGetQuaternion(body);
+  const double norm = std::sqrt(q[0] * q[0] + q[3] * q[3]);
+  const dQuaternion flat = {q[0] / norm, 0, 0, q[3] / norm};
+  dBodySetQuaternion(body, flat);
+}
+
 }  // namespace
 
 double leg_spring_force(const SpringModel& s, double length_m, double rate_mps) {
@@ -122,10 +138,10 @@ Physics::Physics(const Model& model, double ground_friction)
   dGeomSetBody(p.torso_geom, p.torso);
   p.body_damping_nspm = restitution_damping(model.contact.stiffness_npm, b.mass_kg, 0.0);
 
-  if (model.planar) {
-    dJointID plane = dJointCreatePlane2D(p.world, nullptr);
-    dJointAttach(plane, p.torso, nullptr);
-  }
+  // A planar model is kept in its plane by keep_in_plane() after every step rather
+  // than by a Plane2D joint: every force on it is in the plane, so the joint's three
+  // constraint rows only cancel round-off, and they cost 14 % of the step's LCP
+  // (docs/model.md, "Cost of a tick").
 
   for (const LegModel& leg : model.legs) {
     Impl::Leg L;
@@ -334,6 +350,13 @@ void Physics::step(const Model& model, const std::vector<double>& torque_nm, dou
 
   dWorldStep(p.world, dt);
   dJointGroupEmpty(p.contacts);
+  if (planar) {
+    keep_in_plane(p.torso);
+    for (const Impl::Leg& L : p.legs) {
+      keep_in_plane(L.upper);
+      keep_in_plane(L.lower);
+    }
+  }
 }
 
 long Physics::solver_messages() { return g_solver_messages.load(); }
