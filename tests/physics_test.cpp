@@ -113,3 +113,45 @@ TEST(Physics, FrictionIsACoefficientNotAForce) {
 
 }  // namespace
 }  // namespace scout
+
+namespace scout {
+namespace {
+
+// Planar models are kept in their plane by projection after every step, not by a
+// joint (docs/model.md): through stances, touchdowns and a torso landing, every body
+// stays in the x-y plane and turns about z only.
+TEST(Physics, APlanarModelStaysInItsPlaneThroughContactsWithoutAJoint) {
+  const Model m = planar();
+  SimConfig cfg;
+  cfg.native.motor_model = false;
+  cfg.native.slip_prevention = false;
+  cfg.initial.height_m = 0.5;
+  cfg.initial.vx_mps = 1.0;
+  Simulator sim(m, cfg);
+  ConstantTorque c;
+  c.torque_nm = {3.0, -8.0};  // uneven torques: the body pitches, a leg sweeps
+  Command cmd;
+  double max_off_plane_m = 0, max_tilt = 0;
+  bool had_contact = false;
+  for (int k = 0; k < 1500; ++k) {
+    sim.tick(c, cmd);
+    for (int b = 0; b < sim.physics().body_count(); ++b) {
+      const Physics::BodyPose pose = sim.physics().pose(b);
+      max_off_plane_m = std::max(max_off_plane_m, std::abs(pose.pos_m.z()));
+      // rot is row-major: the z axis of the body is world z, x and y have no z part.
+      max_tilt =
+          std::max({max_tilt, std::abs(pose.rot[2]), std::abs(pose.rot[5]), std::abs(pose.rot[6]),
+                    std::abs(pose.rot[7]), std::abs(pose.rot[8] - 1.0)});
+    }
+    for (const LegState& leg : sim.state().legs) had_contact |= leg.toe_contact;
+  }
+  EXPECT_TRUE(had_contact);
+  EXPECT_EQ(max_off_plane_m, 0.0);
+  EXPECT_LT(max_tilt, 1e-12);
+  EXPECT_EQ(sim.state().body.roll_rad, 0.0);
+  EXPECT_EQ(sim.state().body.yaw_rad, 0.0);
+  EXPECT_LT(sim.state().body.pos_m.y(), 0.5);  // it came down and stands or lies
+}
+
+}  // namespace
+}  // namespace scout
