@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -77,6 +78,11 @@ Options parse(const std::vector<std::string>& args) {
       o.sets.push_back(a.substr(6));
     } else if (a == "--duration") {
       o.sets.push_back("duration_s=" + value("--duration"));
+    } else if (a == "--log") {
+      const std::string v = value("--log");
+      if (v != "all" && v != "standard")
+        throw UsageError("--log needs 'all' or 'standard' (got '" + v + "')");
+      o.sets.push_back(std::string("log_all=") + (v == "all" ? "true" : "false"));
     } else if (a == "--repeat") {
       const std::string v = value("--repeat");
       char* end = nullptr;
@@ -383,8 +389,17 @@ std::vector<std::vector<double>> applied_torques(Loaded& l) {
   return torques;
 }
 
+// s, CPU time this thread has used: unlike the wall clock, it leaves out the time a
+// loaded machine keeps the run waiting for a core.
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 int cmd_bench(const Options& o) {
-  std::vector<double> rtf, tick_us, lua_share, logged_us, bare_us;
+  std::vector<double> rtf, tick_us, lua_share, logged_us, bare_us;  // wall clock
+  std::vector<double> tick_cpu_us, logged_cpu_us, bare_cpu_us;      // thread CPU time
   Summary last;
   const std::string log_dir =
       (std::filesystem::temp_directory_path() / ("scoutsim_bench_" + std::to_string(getpid())))
@@ -392,6 +407,7 @@ int cmd_bench(const Options& o) {
   const ScratchDir scratch{log_dir};
   Loaded replayed = load(o);
   const std::vector<std::vector<double>> torques = applied_torques(replayed);
+  const double ticks = static_cast<double>(torques.size());
   // The bare loop starts where the run does: the scenario's pose and ground.
   const Simulator start = make_simulator(replayed.scenario, replayed.model);
   for (int r = 0; r < o.repeat; ++r) {
@@ -400,34 +416,45 @@ int cmd_bench(const Options& o) {
       RunOptions ro;
       ro.write_files = logging;
       ro.out_dir = log_dir;
+      const double cpu0 = thread_cpu_s();
       const Summary s = run_scenario(l.scenario, l.model, *l.controller, ro);
+      const double cpu_us = 1e6 * (thread_cpu_s() - cpu0) / ticks;
       if (!s.error.empty()) throw Error(s.error);
-      const double us = 1e6 * s.wall_time_s / torques.size();
+      const double us = 1e6 * s.wall_time_s / ticks;
       (logging ? logged_us : tick_us).push_back(us);
+      (logging ? logged_cpu_us : tick_cpu_us).push_back(cpu_us);
       if (logging) continue;
       last = s;
       rtf.push_back(s.real_time_factor);
       lua_share.push_back(s.controller_time_fraction);
     }
     const int steps = static_cast<int>(std::lround(0.001 / last.physics_dt_s));
+    const double cpu0 = thread_cpu_s();
     const BareRun bare =
         run_bare_physics(replayed.model, start.config().initial, start.physics().ground_friction(),
                          torques, steps, last.physics_dt_s);
-    bare_us.push_back(1e6 * bare.wall_s / torques.size());
+    bare_cpu_us.push_back(1e6 * (thread_cpu_s() - cpu0) / ticks);
+    bare_us.push_back(1e6 * bare.wall_s / ticks);
   }
+  const double tick = median(tick_us), bare = median(bare_us), logged = median(logged_us);
+  const double tick_cpu = median(tick_cpu_us), bare_cpu = median(bare_cpu_us),
+               logged_cpu = median(logged_cpu_us);
   std::printf("scenario            %s\n", o.scenario.c_str());
   std::printf("physics dt          %.4g s (%d steps per 1 ms tick)\n", last.physics_dt_s,
               static_cast<int>(std::lround(0.001 / last.physics_dt_s)));
   std::printf("simulated           %.2f s, %d runs of each kind (medians below)\n", last.sim_time_s,
               o.repeat);
-  std::printf("real-time factor    %.0fx, no files written\n", median(rtf));
-  std::printf("cost per tick       %.2f us, no files written\n", median(tick_us));
-  std::printf("bare physics step   %.2f us per tick (the run's torques replayed: ODE alone)\n",
-              median(bare_us));
-  std::printf("tick / bare         %.2fx\n", median(tick_us) / median(bare_us));
-  std::printf("Lua controller      %.1f %% of the run\n", 100 * median(lua_share));
-  std::printf("with log.csv        %.2f us per tick, logging every tick costs %+.1f %%\n",
-              median(logged_us), 100 * (median(logged_us) / median(tick_us) - 1));
+  std::printf("                    wall clock   CPU time (leaves out waiting for a core)\n");
+  std::printf("real-time factor    %7.0fx   %7.0fx   no files written\n", median(rtf),
+              1000.0 / tick_cpu);
+  std::printf("cost per tick       %7.2f us  %7.2f us  no files written\n", tick, tick_cpu);
+  std::printf("bare physics step   %7.2f us  %7.2f us  the run's torques replayed: ODE alone\n",
+              bare, bare_cpu);
+  std::printf("tick / bare         %7.2fx   %7.2fx\n", tick / bare, tick_cpu / bare_cpu);
+  std::printf("with log.csv        %7.2f us  %7.2f us  per tick\n", logged, logged_cpu);
+  std::printf("logging every tick  %+6.1f %%   %+6.1f %%\n", 100 * (logged / tick - 1),
+              100 * (logged_cpu / tick_cpu - 1));
+  std::printf("Lua controller      %.1f %% of the run (wall clock)\n", 100 * median(lua_share));
   return 0;
 }
 

@@ -21,8 +21,9 @@ const char* const kUsage =
     "Run 'scoutsim <command> --help' for a command's options.\n";
 
 const char* const kRunUsage =
-    "usage: scoutsim run SCENARIO [--out DIR] [--set NAME=VALUE ...] [--duration S] [--quiet]\n"
-    "           [--frames DIR] [--fps N] [--size WxH] [--camera MODE] [--video FILE] [--view]\n"
+    "usage: scoutsim run SCENARIO [--out DIR] [--set NAME=VALUE ...] [--duration S] [--log all]\n"
+    "           [--quiet] [--frames DIR] [--fps N] [--size WxH] [--camera MODE] [--video FILE]\n"
+    "           [--view]\n"
     "\n"
     "Runs SCENARIO (a Lua file, e.g. examples/bound_open_loop.lua) and writes\n"
     "DIR/log.csv (one row per control tick) and DIR/summary.json, then prints a summary.\n"
@@ -37,6 +38,9 @@ const char* const kRunUsage =
     "                     or a model value: model.body.mass_kg=25,\n"
     "                     model.legs.back.spring.pretension_n=150\n"
     "  --duration S       simulated seconds (same as --set duration_s=S)\n"
+    "  --log all          log.csv with every column: also the slip detectors' and the\n"
+    "                     sensors' columns when those features are off (the standard\n"
+    "                     set, --log standard, leaves them out; docs/scenarios.md)\n"
     "  --quiet            print nothing but errors\n"
     "  --view             write DIR/view.html at the end, as 'scoutsim view DIR'\n"
     "\n"
@@ -74,8 +78,12 @@ const char* const kViewUsage =
 const char* const kBenchUsage =
     "usage: scoutsim bench SCENARIO [--repeat N] [--duration S] [--set NAME=VALUE ...]\n"
     "\n"
-    "Runs SCENARIO N times (default 5) writing nothing, and prints the median real-time\n"
-    "factor, the cost per control tick, and the share of it spent in the Lua controller.\n";
+    "Runs SCENARIO N times (default 5) writing nothing, then N times writing its outputs,\n"
+    "and replays the run's applied torques on the bare physics (ODE alone, no Lua, no\n"
+    "native functions, no sensing). Prints the medians, by the wall clock and by the\n"
+    "thread's CPU time (which leaves out waiting for a core on a loaded machine): the\n"
+    "real-time factor, the cost per control tick, the bare physics step, their ratio,\n"
+    "what writing log.csv every tick adds, and the Lua controller's share of the run.\n";
 
 const char* const kBenchRenderUsage =
     "usage: scoutsim bench-render SCENARIO [--duration S] [--fps N] [--size WxH]\n"

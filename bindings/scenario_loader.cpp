@@ -194,6 +194,7 @@ Scenario load_scenario(const std::string& path) {
   }
   s.log_rate_hz = root.number_or("log_rate_hz", s.log_rate_hz);
   if (!(s.log_rate_hz > 0)) root.fail("log_rate_hz", "must be positive");
+  s.log_all = root.flag_or("log_all", s.log_all);
   s.sim.ground_friction = root.number_or("friction", -1.0);
   if (root.has("friction") && s.sim.ground_friction < 0) root.fail("friction", "must be >= 0");
   if (root.has("native")) read_settings(root.table("native"), "native.", s);

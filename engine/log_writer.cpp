@@ -14,42 +14,44 @@ namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
 
-const char* const kLegColumns[] = {
-    "hip_deg",          "hip_rate_dps",   "leg_deg",        "len_m",          "len_rate_mps",
-    "spring_n",         "phase",          "stance",         "cmd_nm",         "slip_nm",
-    "torque_nm",        "slip_lo_nm",     "slip_hi_nm",     "motor_lo_nm",    "motor_hi_nm",
-    "slip_clip",        "motor_clip",     "toe_contact",    "toe_slip_mps",   "true_slip",
-    "hip_accel_radps2", "geo_speed_mps",  "geo_accel_mps2", "detect_rate",    "detect_accel",
-    "recovering",       "recovery_lo_nm", "recovery_hi_nm", "sensed_hip_deg", "sensed_len_m"};
+const char* const kLegColumns[] = {"hip_deg",      "hip_rate_dps", "leg_deg",      "len_m",
+                                   "len_rate_mps", "spring_n",     "phase",        "stance",
+                                   "cmd_nm",       "slip_nm",      "torque_nm",    "slip_lo_nm",
+                                   "slip_hi_nm",   "motor_lo_nm",  "motor_hi_nm",  "slip_clip",
+                                   "motor_clip",   "toe_contact",  "toe_slip_mps", "true_slip"};
+const char* const kLegDetectorColumns[] = {"hip_accel_radps2", "geo_speed_mps", "geo_accel_mps2",
+                                           "detect_rate",      "detect_accel",  "recovering",
+                                           "recovery_lo_nm",   "recovery_hi_nm"};
+const char* const kLegSensedColumns[] = {"sensed_hip_deg", "sensed_len_m"};
 
 }  // namespace
 
-std::vector<std::string> LogWriter::state_columns(const Model& model) {
-  std::vector<std::string> cols = {"t",
-                                   "x",
-                                   "y",
-                                   "z",
-                                   "vx",
-                                   "vz",
-                                   "forward_mps",
-                                   "pitch_deg",
-                                   "pitch_rate_dps",
-                                   "roll_deg",
-                                   "yaw_deg",
-                                   "body_contact",
-                                   "geo_speed_mps",
-                                   "geo_accel_mps2",
-                                   "newton_accel_mps2",
-                                   "sensed_pitch_deg",
-                                   "sensed_height_m",
-                                   "sensed_speed_mps"};
-  for (const LegModel& leg : model.legs)
+std::vector<std::string> LogWriter::state_columns(const Model& model, LogColumns columns) {
+  std::vector<std::string> cols = {"t",           "x",         "y",
+                                   "z",           "vx",        "vz",
+                                   "forward_mps", "pitch_deg", "pitch_rate_dps",
+                                   "roll_deg",    "yaw_deg",   "body_contact"};
+  if (columns.detectors)
+    for (const char* c : {"geo_speed_mps", "geo_accel_mps2", "newton_accel_mps2"})
+      cols.push_back(c);
+  if (columns.sensed)
+    for (const char* c : {"sensed_pitch_deg", "sensed_height_m", "sensed_speed_mps"})
+      cols.push_back(c);
+  for (const LegModel& leg : model.legs) {
     for (const char* c : kLegColumns) cols.push_back(leg.name + "_" + c);
+    if (columns.detectors)
+      for (const char* c : kLegDetectorColumns) cols.push_back(leg.name + "_" + c);
+    if (columns.sensed)
+      for (const char* c : kLegSensedColumns) cols.push_back(leg.name + "_" + c);
+  }
   return cols;
 }
 
-LogWriter::LogWriter(const std::string& path, const Model& model)
-    : path_(path), model_(model), n_columns_(state_columns(model).size()) {
+LogWriter::LogWriter(const std::string& path, const Model& model, LogColumns columns)
+    : path_(path),
+      model_(model),
+      columns_(columns),
+      n_columns_(state_columns(model, columns).size()) {
   file_ = std::fopen(path.c_str(), "w");
   if (!file_) throw OutputError("cannot write " + path + ": " + std::strerror(errno));
 }
@@ -95,7 +97,7 @@ void LogWriter::header(const Command& cmd) {
   pending_ =
       std::make_unique<char[]>(kDrainBytes + (n_columns_ + channels_.size()) * kMaxValueChars);
   std::string line;
-  for (const std::string& c : state_columns(model_)) line += c + ",";
+  for (const std::string& c : state_columns(model_, columns_)) line += c + ",";
   for (const std::string& c : channels_) line += "ctl_" + c + ",";
   line.back() = '\n';
   put_text(line);
@@ -196,12 +198,16 @@ void LogWriter::write(const State& s, const Command& cmd) {
   p = put(p, b.roll_rad * kDeg);
   p = put(p, b.yaw_rad * kDeg);
   p = put_int(p, s.body_contact);
-  p = put(p, b.geo_speed_mps);
-  p = put(p, b.geo_accel_mps2);
-  p = put(p, b.newton_accel_mps2);
-  p = put(p, b.sensed_pitch_rad * kDeg);
-  p = put(p, b.sensed_height_m);
-  p = put(p, b.sensed_speed_mps);
+  if (columns_.detectors) {
+    p = put(p, b.geo_speed_mps);
+    p = put(p, b.geo_accel_mps2);
+    p = put(p, b.newton_accel_mps2);
+  }
+  if (columns_.sensed) {
+    p = put(p, b.sensed_pitch_rad * kDeg);
+    p = put(p, b.sensed_height_m);
+    p = put(p, b.sensed_speed_mps);
+  }
   for (const LegState& l : s.legs) {
     p = put(p, l.hip_angle_rad * kDeg);
     p = put(p, l.hip_rate_radps * kDeg);
@@ -223,16 +229,20 @@ void LogWriter::write(const State& s, const Command& cmd) {
     p = put_int(p, l.toe_contact);
     p = put(p, l.toe_slip_mps);
     p = put_int(p, l.true_slip);
-    p = put(p, l.hip_accel_radps2);
-    p = put(p, l.geo_speed_mps);
-    p = put(p, l.geo_accel_mps2);
-    p = put_int(p, l.detect.by_hip_rate);
-    p = put_int(p, l.detect.by_acceleration);
-    p = put_int(p, l.detect.recovering);
-    p = put(p, l.recovery_bounds.lo_nm);
-    p = put(p, l.recovery_bounds.hi_nm);
-    p = put(p, l.sensed_hip_rad * kDeg);
-    p = put(p, l.sensed_length_m);
+    if (columns_.detectors) {
+      p = put(p, l.hip_accel_radps2);
+      p = put(p, l.geo_speed_mps);
+      p = put(p, l.geo_accel_mps2);
+      p = put_int(p, l.detect.by_hip_rate);
+      p = put_int(p, l.detect.by_acceleration);
+      p = put_int(p, l.detect.recovering);
+      p = put(p, l.recovery_bounds.lo_nm);
+      p = put(p, l.recovery_bounds.hi_nm);
+    }
+    if (columns_.sensed) {
+      p = put(p, l.sensed_hip_rad * kDeg);
+      p = put(p, l.sensed_length_m);
+    }
   }
   for (size_t c = 0; c < channels_.size(); ++c) p = put(p, channel_value(cmd, c));
   note_dropped(cmd);

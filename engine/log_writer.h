@@ -14,10 +14,18 @@
 
 namespace scout {
 
+// Which optional column groups a log has. The standard set leaves out a group when
+// its feature is off for the whole run; `log_all` in a scenario (or --log all) keeps
+// every group.
+struct LogColumns {
+  bool detectors = true;  // the slip detectors' internals (docs/sensors.md)
+  bool sensed = true;     // what the modelled sensors read
+};
+
 class LogWriter {
  public:
   // Every write is checked: a failure throws OutputError naming the file and the reason.
-  LogWriter(const std::string& path, const Model& model);
+  LogWriter(const std::string& path, const Model& model, LogColumns columns = {});
   ~LogWriter();
   LogWriter(const LogWriter&) = delete;
   LogWriter& operator=(const LogWriter&) = delete;
@@ -29,7 +37,7 @@ class LogWriter {
   void finish();
   void flush();
   const std::vector<std::string>& dropped_channels() const { return dropped_; }
-  static std::vector<std::string> state_columns(const Model& model);
+  static std::vector<std::string> state_columns(const Model& model, LogColumns columns = {});
 
   // Writes v as log.csv does, followed by a comma; returns the end. Six decimals with
   // trailing zeros dropped (round half away from zero at 1e-6), or 8 significant
@@ -52,6 +60,7 @@ class LogWriter {
   std::string path_;
   std::FILE* file_ = nullptr;
   const Model& model_;
+  LogColumns columns_;
   std::vector<std::string> channels_;
   std::vector<std::string> dropped_;
   size_t n_columns_ = 0;            // state columns (the channels come after)

@@ -151,6 +151,21 @@ FailureConfig failure_config(const Scenario& sc, const Model& model) {
   return f;
 }
 
+// The standard column set leaves out a group whose feature is off at the start and
+// never switched on by an event.
+LogColumns log_columns(const Scenario& sc) {
+  const NativeConfig& n = sc.sim.native;
+  LogColumns c;
+  // Recovery acts only on a detection, so the detector method alone decides.
+  c.detectors = sc.log_all || n.slip_detect.method != SlipMethod::off;
+  c.sensed = sc.log_all || n.sensor_model;
+  for (const ScenarioEvent& e : sc.events) {
+    c.detectors |= e.name == "native.slip_detection";
+    c.sensed |= e.name == "native.sensor_model";
+  }
+  return c;
+}
+
 }  // namespace
 
 Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_controller,
@@ -179,7 +194,7 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
   std::unique_ptr<LogWriter> log;
   if (opt.write_files) {
     out = std::make_unique<OutputDir>(opt.out_dir);
-    log = std::make_unique<LogWriter>(out->partial("log.csv"), model);
+    log = std::make_unique<LogWriter>(out->partial("log.csv"), model, log_columns(sc));
     write_text_file(out->partial("model.json"), model_json(model));  // for the replay page
   }
   const long total_ticks = std::lround(sc.duration_s / sim.config().control_dt_s);

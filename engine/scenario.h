@@ -27,6 +27,7 @@ struct Scenario {
   std::string controller_path;  // resolved path of the controller script
   double duration_s = 10;       // s
   double log_rate_hz = 1000;    // rows per simulated second (at most one per tick)
+  bool log_all = false;         // every log column, also those of features that are off
   double seed = 1;              // seeds the controller's math.random (an integer >= 0)
   SimConfig sim;                // dt, friction, native switches, initial pose
   std::map<std::string, double> initial_hip_deg;  // deg per leg name

@@ -32,6 +32,10 @@ std::vector<Setting> make_settings() {
        kMinPhysicsDt_s, true, control_dt_s},
       {"log_rate_hz", "Hz", [](Scenario& c) -> Slot { return &c.log_rate_hz; }, "a number > 0",
        "log.csv rows per simulated second (at most one per control tick)", 0},
+      flag(
+          "log_all", [](Scenario& c) -> Slot { return &c.log_all; },
+          "log.csv keeps the slip detectors' and the sensors' columns even when those are off "
+          "(`--log all`)"),
       {"seed", "", [](Scenario& c) -> Slot { return &c.seed; }, "a whole number from 0 to 9e15",
        "seeds the controller's `math.random`", 0, true, 9e15, true},
       {"friction", "", [](Scenario& c) -> Slot { return &c.sim.ground_friction; }, "a number >= 0",

@@ -73,6 +73,9 @@ void Simulator::set_ground_friction(double friction) {
 }
 
 void Simulator::tick(Controller& controller, Command& cmd) {
+  // A sensor model an event has just switched on has not measured anything yet.
+  if (config_.native.sensor_model && view_.legs.size() != state_.legs.size())
+    measure(model_, state_, config_.control_dt_s, sensors_, view_);
   cmd.torque_nm.assign(model_.legs.size(), 0.0);
   cmd.channels.clear();
   controller.tick(view(), cmd);

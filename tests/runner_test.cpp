@@ -4,8 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "bindings/model_loader.h"
+#include "bindings/scenario_loader.h"
+#include "engine/log_writer.h"
 #include "tests/test_util.h"
 
 namespace scout {
@@ -113,6 +117,53 @@ TEST(Runner, PathSpeedFollowsTheRobotRoundATurn) {
   const Summary& turn = test::run_example("turn_left").summary;
   EXPECT_LT(std::abs(turn.mean_speed_mps), 0.5);
   EXPECT_NEAR(turn.mean_path_speed_mps, straight.mean_path_speed_mps, 0.15);
+}
+
+}  // namespace
+}  // namespace scout
+
+namespace scout {
+namespace {
+
+// log.csv's standard set leaves out the slip detectors' and the sensors' columns when
+// those features are off for the whole run; --log all (log_all) keeps them, and an
+// event that switches a feature on keeps its columns from the start. (Switching the
+// sensor model on by an event used to crash: the controller read a view never measured.)
+TEST(Runner, TheStandardLogLeavesOutTheColumnsOfFeaturesThatAreOff) {
+  const auto header_of = [](Scenario sc, const std::string& name) {
+    sc.duration_s = 0.01;
+    const std::string dir = test::temp_dir(name);
+    test::run(sc, dir);
+    return test::read_csv(dir + "/log.csv").header;
+  };
+  const auto has = [](const std::vector<std::string>& h, const std::string& c) {
+    return std::find(h.begin(), h.end(), c) != h.end();
+  };
+  Scenario sc = load_scenario("examples/bound_open_loop.lua");
+  ASSERT_EQ(sc.sim.native.slip_detect.method, SlipMethod::off);
+  ASSERT_FALSE(sc.sim.native.sensor_model);
+  const std::vector<std::string> standard = header_of(sc, "log_standard");
+  EXPECT_TRUE(has(standard, "back_torque_nm"));
+  EXPECT_TRUE(has(standard, "back_true_slip"));
+  EXPECT_FALSE(has(standard, "back_detect_rate"));
+  EXPECT_FALSE(has(standard, "geo_speed_mps"));
+  EXPECT_FALSE(has(standard, "front_sensed_hip_deg"));
+  EXPECT_FALSE(has(standard, "sensed_speed_mps"));
+
+  Scenario all = sc;
+  all.log_all = true;
+  const std::vector<std::string> every = header_of(all, "log_all");
+  const Model model = load_model(sc.model_path, sc.model_path);
+  const std::vector<std::string> columns = LogWriter::state_columns(model);  // all, in order
+  ASSERT_GE(every.size(), columns.size());
+  EXPECT_EQ(std::vector<std::string>(every.begin(), every.begin() + columns.size()), columns);
+  EXPECT_GT(every.size(), standard.size());
+
+  Scenario switched = sc;
+  switched.events.push_back({0.005, "native.sensor_model", true});
+  const std::vector<std::string> with_sensors = header_of(switched, "log_switched");
+  EXPECT_TRUE(has(with_sensors, "front_sensed_hip_deg"));
+  EXPECT_FALSE(has(with_sensors, "back_detect_rate"));
 }
 
 }  // namespace

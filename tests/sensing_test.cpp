@@ -23,6 +23,7 @@ SensedRun run_with(const std::string& example, bool sensors, double seed = 1, bo
   if (to_end) sc.failure.stop_after_s = -1;
   sc.sim.native.sensor_model = sensors;
   sc.sim.native.sensor_seed = seed;
+  sc.log_all = true;  // the sensed columns also when the sensor model is off
   const std::string dir =
       test::temp_dir(example + (sensors ? "_real" : "_perfect") + std::to_string(int(seed)));
   SensedRun r;
