@@ -48,7 +48,8 @@ add_library(scoutsim_engine STATIC
   engine/runner.cpp
   engine/leg_pair.cpp engine/turn_metrics.cpp engine/posture.cpp
   engine/gait_failure.cpp engine/touchdown_metrics.cpp engine/unison_metrics.cpp engine/json.cpp
-  engine/output_dir.cpp engine/model_json.cpp
+  engine/output_dir.cpp engine/model_json.cpp engine/sweep_plan.cpp
+  engine/sweep_results.cpp
 )
 
 target_include_directories(scoutsim_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -72,8 +73,12 @@ add_subdirectory(render)
 
 # ---- command line -----------------------------------------------------------------
 add_executable(scoutsim app/main.cpp app/cli.cpp app/usage.cpp app/view_command.cpp
-               app/reference.cpp)
+               app/reference.cpp app/scenario_setup.cpp app/run_pool.cpp app/sweep_runs.cpp
+               app/sweep_command.cpp)
 target_link_libraries(scoutsim PRIVATE scoutsim_bindings scoutsim_render)
+# Where `sweep --dask` finds the Python side (bindings/python/scoutsim/dask_runner.py).
+target_compile_definitions(scoutsim PRIVATE
+  SCOUTSIM_PYTHON_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bindings/python")
 
 # ---- tests ------------------------------------------------------------------------
 option(SCOUTSIM_TESTS "Build the tests" ON)

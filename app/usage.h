@@ -10,5 +10,6 @@ extern const char* const kBenchRenderUsage;
 extern const char* const kCheckUsage;
 extern const char* const kStanceUsage;
 extern const char* const kViewUsage;
+extern const char* const kSweepUsage;
 
 }  // namespace scout::usage

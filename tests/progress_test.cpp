@@ -19,5 +19,19 @@ TEST(Progress, LongEtasInMinutesAndNoneAtTheEnds) {
   EXPECT_EQ(progress_line(12, 10, 5, 4), "[####] 100 %  t = 12.00 / 10.00 s  ");
 }
 
+TEST(Progress, SweepLineCountsRunsAndFailuresWithAnEtaFromThisSession) {
+  SweepProgress p;
+  p.total = 16;
+  p.done = 6;
+  p.skipped = 2;  // 4 runs in 8 s: 2 s a run, 10 left
+  p.crashed = 1;
+  EXPECT_EQ(sweep_progress_line(p, 8),
+            "sweep: 6/16 runs done, 1 crashed, 0 failed, 2 from before  ETA 20.0 s");
+  p.done = 16;
+  p.failed = 3;
+  EXPECT_EQ(sweep_progress_line(p, 30),
+            "sweep: 16/16 runs done, 1 crashed, 3 failed, 2 from before");
+}
+
 }  // namespace
 }  // namespace scout

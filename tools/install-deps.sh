@@ -13,6 +13,7 @@ packages=(
   lua-check                            # luacheck over scripts/ and examples/ (a test)
   pybind11-dev python3-dev             # the Python module (bindings/python)
   libnlopt-cxx-dev                     # scoutsim tune (NLopt)
+  nlohmann-json3-dev                   # sweeps read the runs' summary.json (header only)
   python3-distributed                  # sweeps on a Dask cluster (and its test)
   valgrind                             # tools/ benchmarks (callgrind)
 )

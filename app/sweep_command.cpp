@@ -1,0 +1,237 @@
+#include "app/sweep_command.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "app/scenario_setup.h"
+#include "app/sweep_runs.h"
+#include "app/usage.h"
+#include "engine/json.h"
+#include "engine/output_dir.h"
+#include "engine/sweep_plan.h"
+
+namespace scout {
+
+namespace {
+
+struct SweepOptions {
+  std::string scenario, out_dir, dask;
+  std::vector<std::string> vary, sets;
+  std::string samples, seed, sampling;
+  int jobs = 0;  // 0: every core
+  bool quiet = false, overwrite = false, help = false;
+};
+
+int whole_number(const std::string& flag, const std::string& v, long lo) {
+  char* end = nullptr;
+  const long n = std::strtol(v.c_str(), &end, 10);
+  if (v.empty() || *end || n < lo || n > 1000000000)
+    throw UsageError(flag + " needs a whole number >= " + std::to_string(lo) + " (got '" + v +
+                     "')");
+  return static_cast<int>(n);
+}
+
+SweepOptions parse_sweep(const std::vector<std::string>& args) {
+  SweepOptions o;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+      return args[++i];
+    };
+    if (a == "--help" || a == "-h")
+      o.help = true;
+    else if (a == "--vary")
+      o.vary.push_back(value());
+    else if (a == "--set")
+      o.sets.push_back(value());
+    else if (a == "--duration")
+      o.sets.push_back("duration_s=" + value());
+    else if (a == "--out")
+      o.out_dir = value();
+    else if (a == "--samples")
+      o.samples = value();
+    else if (a == "--seed")
+      o.seed = value();
+    else if (a == "--sampling")
+      o.sampling = value();
+    else if (a == "--jobs")
+      o.jobs = whole_number("--jobs", value(), 1);
+    else if (a == "--dask")
+      o.dask = value();
+    else if (a == "--quiet" || a == "-q")
+      o.quiet = true;
+    else if (a == "--overwrite")
+      o.overwrite = true;
+    else if (!a.empty() && a[0] == '-')
+      throw UsageError("unknown option '" + a + "' of sweep");
+    else if (o.scenario.empty())
+      o.scenario = a;
+    else
+      throw UsageError("sweep takes one SCENARIO (got '" + o.scenario + "' and '" + a + "')");
+  }
+  return o;
+}
+
+SweepPlan make_plan(const SweepOptions& o, std::vector<VarySpec>& specs) {
+  if (o.vary.empty()) throw UsageError("sweep needs at least one --vary NAME=VALUES");
+  for (const std::string& v : o.vary) specs.push_back(parse_vary(v));
+  if (o.samples.empty()) {
+    if (!o.seed.empty()) throw UsageError("--seed goes with --samples N");
+    if (!o.sampling.empty() && o.sampling != "grid")
+      throw UsageError("--sampling " + o.sampling + " needs --samples N");
+    return grid_plan(specs);
+  }
+  const Sampling s = o.sampling.empty() ? Sampling::latin_hypercube : parse_sampling(o.sampling);
+  if (s == Sampling::grid) throw UsageError("--sampling grid takes no --samples");
+  const int n = whole_number("--samples", o.samples, 1);
+  const int seed = o.seed.empty() ? 1 : whole_number("--seed", o.seed, 0);
+  return sample_plan(specs, s, static_cast<size_t>(n), static_cast<uint64_t>(seed));
+}
+
+std::string json_list(const std::vector<std::string>& v) {
+  std::string out = "[";
+  for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + json_string(v[i]);
+  return out + "]";
+}
+
+// What was asked, and the runs it makes: a resumed sweep must ask the same.
+std::string sweep_json(const SweepOptions& o, const SweepPlan& plan) {
+  std::string out =
+      "{\n  \"scenario\": " + json_string(o.scenario) + ",\n  \"vary\": " + json_list(o.vary) +
+      ",\n  \"set\": " + json_list(o.sets) + ",\n  \"sampling\": " +
+      json_string(o.samples.empty()
+                      ? "grid"
+                      : sampling_name(o.sampling.empty() ? Sampling::latin_hypercube
+                                                         : parse_sampling(o.sampling))) +
+      ",\n  \"samples\": " + (o.samples.empty() ? "null" : o.samples) + ",\n  \"seed\": " +
+      (o.samples.empty() ? "null"
+       : o.seed.empty()  ? "1"
+                         : o.seed) +
+      ",\n  \"names\": " + json_list(plan.names) + ",\n  \"runs\": [";
+  for (size_t i = 0; i < plan.values.size(); ++i)
+    out += std::string(i ? ",\n" : "\n") +
+           "    {\"id\": " + json_string(run_id(i, plan.values.size())) +
+           ", \"values\": " + json_list(plan.values[i]) + "}";
+  return out + "\n  ]\n}\n";
+}
+
+std::string read_text(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return "";
+  std::string text;
+  char buf[65536];
+  for (size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) text.append(buf, n);
+  std::fclose(f);
+  return text;
+}
+
+// A folder holding another sweep is refused, or cleared with --overwrite.
+void claim_folder(const SweepOptions& o, const std::string& asked) {
+  namespace fs = std::filesystem;
+  const std::string path = o.out_dir + "/sweep.json";
+  if (fs::exists(path) && read_text(path) != asked) {
+    if (!o.overwrite)
+      throw UsageError(o.out_dir +
+                       " holds another sweep (its sweep.json asks otherwise): choose "
+                       "another --out, or give --overwrite to replace it");
+    for (const char* name : {"runs", "results.csv", "sweep.json", "dask_batch.json"})
+      fs::remove_all(o.out_dir + "/" + name);
+  }
+  write_text_file(path + ".tmp", asked);
+  fs::rename(path + ".tmp", path);
+}
+
+void say_done(const SweepOptions& o, const std::vector<RunRecord>& records) {
+  size_t ok = 0, crashed = 0, failed = 0;
+  for (const RunRecord& r : records) {
+    ok += r.status == "ok";
+    crashed += r.status == "crashed";
+    failed += r.status == "error";
+  }
+  std::cout << "sweep: " << records.size() << " runs: " << ok << " ok, " << crashed << " crashed, "
+            << failed << " failed. Results: " << o.out_dir << "/results.csv\n";
+}
+
+int sweep(const SweepOptions& o) {
+  if (o.scenario.empty()) throw UsageError("sweep needs a SCENARIO file");
+  if (o.out_dir.empty()) throw UsageError("sweep needs --out DIR (its runs go to DIR/runs)");
+  std::vector<VarySpec> specs;
+  SweepPlan plan;
+  try {
+    plan = make_plan(o, specs);
+  } catch (const UsageError&) {
+    throw;
+  } catch (const Error& e) {
+    throw UsageError(e.what());
+  }
+  check_varied_values(o.scenario, o.sets, plan.names, plan.values);
+  OutputDir out(o.out_dir);  // one sweep at a time in this folder
+  claim_folder(o, sweep_json(o, plan));
+  ExecOptions ex;
+  ex.jobs = o.jobs > 0 ? o.jobs : available_cores();
+  ex.dask = o.dask;
+  ex.quiet = o.quiet;
+  ex.sweep_dir = o.out_dir;
+  ex.progress.total = plan.values.size();
+  std::vector<PoolJob> jobs;
+  for (size_t i = 0; i < plan.values.size(); ++i) {
+    PoolJob j = run_job(o.out_dir, run_id(i, plan.values.size()), o.scenario, o.sets, plan.names,
+                        plan.values[i]);
+    if (run_finished(j.dir)) {
+      ++ex.progress.done;
+      ++ex.progress.skipped;
+      continue;
+    }
+    std::filesystem::remove_all(j.dir);  // what an unfinished attempt left
+    jobs.push_back(j);
+  }
+  const StopSignals signals;
+  ex.stop_requested = signals.flag();
+  bool all_ran = false;
+  int runner_code = 0;
+  try {
+    all_ran = execute_runs(jobs, ex);
+  } catch (const DaskRunnerError& e) {
+    runner_code = e.exit_code;
+    if (runner_code != 2) std::cerr << "scoutsim: error: " << e.what() << "\n";
+  }
+  std::vector<RunRecord> records;
+  for (size_t i = 0; i < plan.values.size(); ++i)
+    records.push_back(read_run(o.out_dir, run_id(i, plan.values.size()), plan.values[i]));
+  write_text_file(out.partial("results.csv"), results_csv(plan.names, records));
+  out.commit();
+  if (runner_code != 0) return runner_code;
+  if (!all_ran) {
+    size_t finished = 0;
+    for (const RunRecord& r : records) finished += r.finished;
+    std::fprintf(stderr,
+                 "scoutsim: sweep stopped: %zu of %zu runs finished, their rows in %s/results.csv; "
+                 "the same command resumes\n",
+                 finished, records.size(), o.out_dir.c_str());
+    return 128 + (signals.signal() ? signals.signal() : 2);
+  }
+  if (!o.quiet) say_done(o, records);
+  return 0;
+}
+
+}  // namespace
+
+int cmd_sweep(const std::vector<std::string>& args) {
+  SweepOptions o;
+  try {
+    o = parse_sweep(args);
+    if (o.help) {
+      std::cout << usage::kSweepUsage;
+      return 0;
+    }
+    return sweep(o);
+  } catch (const UsageError& e) {
+    std::cerr << "scoutsim: sweep: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace scout

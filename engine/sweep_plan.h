@@ -1,0 +1,55 @@
+// The runs of a sweep: every combination of the varied values (a grid), or N samples
+// of their ranges drawn at random or by Latin hypercube, reproducibly from a seed.
+// A varied value is text as `--set NAME=VALUE` takes it; checking it against the
+// scenario and the model is the command's job.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace scout {
+
+// One `--vary NAME=SPEC`: a list `a,b,c`, a grid `LO:HI:STEP` (HI included when the
+// steps reach it), or a continuous range `LO:HI` (sampled only).
+struct VarySpec {
+  std::string text;                 // as given, for sweep.json and errors
+  std::string name;                 // what --set calls it
+  std::vector<std::string> values;  // the list or the grid's points (empty: continuous)
+  bool continuous = false;          // LO:HI without a step
+  double lo = 0, hi = 0;            // the range's ends (ranges only), in NAME's unit
+};
+
+// Throws Error "--vary TEXT: why" for a missing name or '=', an empty list or value,
+// a number that is not one, a step <= 0, HI < LO, or more than kMaxRuns points.
+VarySpec parse_vary(const std::string& text);
+
+enum class Sampling { grid, random, latin_hypercube };
+
+// Sampling from its name: "grid", "random" or "lhs". Throws Error otherwise.
+Sampling parse_sampling(const std::string& name);
+const char* sampling_name(Sampling s);
+
+struct SweepPlan {
+  std::vector<std::string> names;                // the varied names, in --vary order
+  std::vector<std::vector<std::string>> values;  // values[run][k]: names[k]'s value
+};
+
+constexpr size_t kMaxRuns = 1000000;
+
+// Every combination, the first --vary changing slowest. Throws Error for a
+// continuous range (it needs --samples) or a grid above kMaxRuns runs.
+SweepPlan grid_plan(const std::vector<VarySpec>& vary);
+
+// `samples` runs. Random: each value drawn uniformly, independently. Latin hypercube:
+// each range cut into `samples` equal strata, every stratum used once per name. A
+// continuous range gives a number in [LO, HI]; a list or grid gives one of its values.
+// The same specs, count and seed give the same plan on every machine.
+SweepPlan sample_plan(const std::vector<VarySpec>& vary, Sampling sampling, size_t samples,
+                      uint64_t seed);
+
+// A drawn or grid number as --set takes it: up to `digits` significant digits,
+// no trailing zeros ("0.3", "-37.5", "1e-05").
+std::string format_number(double v, int digits = 10);
+
+}  // namespace scout

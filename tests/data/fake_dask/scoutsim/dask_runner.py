@@ -1,0 +1,46 @@
+"""A stand-in for bindings/python/scoutsim/dask_runner.py that keeps its contract
+without Dask, for the C++ side's tests: each run of the batch in a fresh temporary
+folder (in the batch's cwd, with its binary), its files copied into the run's dir,
+then dir/sweep_run.json written last and atomically, and "done <id> <code>" printed.
+The scheduler address "tcp://unreachable:1" plays a scheduler that cannot be reached.
+"""
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--scheduler", required=True)
+    p.add_argument("--batch", required=True)
+    a = p.parse_args()
+    if a.scheduler == "tcp://unreachable:1":
+        print("scoutsim: cannot reach the Dask scheduler at %s: timed out" % a.scheduler,
+              file=sys.stderr)
+        return 2
+    with open(a.batch) as f:
+        batch = json.load(f)
+    for run in reversed(batch["runs"]):  # finishing out of order must not matter
+        with tempfile.TemporaryDirectory() as tmp:
+            args = list(run["args"])
+            args[args.index("--out") + 1] = tmp
+            r = subprocess.run([batch["scoutsim"]] + args, cwd=batch["cwd"],
+                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+            os.makedirs(run["dir"], exist_ok=True)
+            for name in os.listdir(tmp):
+                if os.path.isfile(os.path.join(tmp, name)):
+                    shutil.copy(os.path.join(tmp, name), os.path.join(run["dir"], name))
+        status = os.path.join(run["dir"], "sweep_run.json")
+        with open(status + ".tmp", "w") as f:
+            json.dump({"exit_code": r.returncode, "stderr": r.stderr}, f)
+        os.replace(status + ".tmp", status)
+        print("done %s %d" % (run["id"], r.returncode), flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,268 @@
+// `scoutsim sweep` run as a user runs it, on short real runs: a row per run in run
+// order, failed runs as rows, resume, a different sweep refused, bad input refused
+// before any run, Ctrl-C, and the Dask path's batch file and errors.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "tests/test_util.h"
+
+namespace scout {
+namespace {
+
+using test::CliResult;
+using test::has;
+using test::read_file;
+using test::scoutsim;
+namespace fs = std::filesystem;
+
+const std::string kBound = "sweep examples/bound_open_loop.lua --duration 0.3 --quiet ";
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string l; std::getline(ss, l);) out.push_back(l);
+  return out;
+}
+
+// The cell of `column` in data row `row` (1-based, after the header) of a CSV whose
+// quoted cells hold no commas.
+std::string cell(const std::string& csv, size_t row, const std::string& column) {
+  const std::vector<std::string> l = lines(csv);
+  auto split = [](const std::string& s) {
+    std::vector<std::string> c;
+    std::stringstream ss(s);
+    for (std::string x; std::getline(ss, x, ',');) c.push_back(x);
+    if (!s.empty() && s.back() == ',') c.push_back("");
+    return c;
+  };
+  const std::vector<std::string> head = split(l.at(0)), cells = split(l.at(row));
+  const auto at = std::find(head.begin(), head.end(), column);
+  EXPECT_NE(at, head.end()) << column;
+  return at == head.end() ? "" : cells.at(static_cast<size_t>(at - head.begin()));
+}
+
+TEST(SweepCommand, ARowPerRunInRunOrderWithFailedRunsAsRows) {
+  const std::string dir = test::temp_dir("sweep_rows");
+  const CliResult r = scoutsim(kBound + "--vary stance_torque_back_nm=-40:-30:10 " +
+                               "--vary angle_mode=leg,bogus --jobs 2 --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out, "");  // --quiet
+  const std::string csv = read_file(dir + "/results.csv");
+  const std::vector<std::string> l = lines(csv);
+  ASSERT_EQ(l.size(), 5u) << csv;
+  EXPECT_EQ(l[0].rfind("stance_torque_back_nm,angle_mode,sim_time_s,", 0), 0u) << l[0];
+  EXPECT_TRUE(has(CliResult{0, l[0]}, ",mean_speed_mps,"));
+  EXPECT_TRUE(has(CliResult{0, l[0]}, ",pitch_amplitude_deg,pitch_period_s,"));
+  EXPECT_TRUE(has(CliResult{0, l[0]}, ",legs.back.mean_stance_s,"));
+  EXPECT_TRUE(has(CliResult{0, l[0]}, ",status,error,dir")) << l[0];
+  const char* want[][3] = {{"-40", "\"leg\"", "\"runs/0000\""},
+                           {"-40", "\"bogus\"", "\"runs/0001\""},
+                           {"-30", "\"leg\"", "\"runs/0002\""},
+                           {"-30", "\"bogus\"", "\"runs/0003\""}};
+  for (size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(cell(csv, i + 1, "stance_torque_back_nm"), want[i][0]);
+    EXPECT_EQ(cell(csv, i + 1, "angle_mode"), want[i][1]);
+    EXPECT_EQ(cell(csv, i + 1, "dir"), want[i][2]);
+    const bool bogus = i % 2 == 1;  // the controller refuses the mode: an error row
+    EXPECT_EQ(cell(csv, i + 1, "status"), bogus ? "\"error\"" : "\"ok\"") << l[i + 1];
+    if (bogus) {
+      EXPECT_TRUE(has(CliResult{0, l[i + 1]}, "angle_mode must be 'leg' or 'hip'"));
+    }
+  }
+  // A row is its run: the same as `scoutsim run` with the same values.
+  const std::string one = test::temp_dir("sweep_rows_one");
+  ASSERT_EQ(scoutsim("run examples/bound_open_loop.lua --quiet --duration 0.3 --set "
+                     "stance_torque_back_nm=-30 --set angle_mode=leg --out " +
+                     one)
+                .code,
+            0);
+  EXPECT_EQ(read_file(one + "/log.csv"), read_file(dir + "/runs/0002/log.csv"));
+  const std::string summary = read_file(one + "/summary.json");
+  const std::string speed = cell(csv, 3, "mean_speed_mps");
+  EXPECT_TRUE(has(CliResult{0, summary}, "\"mean_speed_mps\": " + speed + ",")) << speed;
+  EXPECT_TRUE(has(CliResult{0, read_file(dir + "/sweep.json")}, "\"angle_mode=leg,bogus\""));
+}
+
+TEST(SweepCommand, RerunningResumesAndGivesTheSameResults) {
+  const std::string dir = test::temp_dir("sweep_resume");
+  const std::string cmd = kBound + "--vary friction=0.4,0.5,0.6 --jobs 2 --out " + dir;
+  ASSERT_EQ(scoutsim(cmd).code, 0);
+  const std::string first = read_file(dir + "/results.csv");
+  const auto kept = fs::last_write_time(dir + "/runs/0000/log.csv");
+  fs::remove(dir + "/runs/0001/sweep_run.json");  // as if stopped during run 1
+  fs::remove(dir + "/results.csv");
+  const CliResult again = scoutsim(
+      "sweep examples/bound_open_loop.lua --duration 0.3 --vary friction=0.4,0.5,0.6 --jobs 2 "
+      "--out " +
+      dir);
+  ASSERT_EQ(again.code, 0) << again.out;
+  EXPECT_TRUE(has(again, "3/3 runs done, 0 crashed, 0 failed, 2 from before")) << again.out;
+  EXPECT_TRUE(has(again, "sweep: 3 runs: 3 ok, 0 crashed, 0 failed.")) << again.out;
+  EXPECT_EQ(fs::last_write_time(dir + "/runs/0000/log.csv"), kept);  // not run again
+  EXPECT_TRUE(fs::exists(dir + "/runs/0001/sweep_run.json"));
+  EXPECT_EQ(read_file(dir + "/results.csv"), first);  // deterministic, byte for byte
+}
+
+TEST(SweepCommand, ADifferentSweepIntoTheSameFolderIsRefusedUnlessOverwritten) {
+  const std::string dir = test::temp_dir("sweep_other");
+  ASSERT_EQ(scoutsim(kBound + "--vary friction=0.4 --out " + dir).code, 0);
+  const CliResult other = scoutsim(kBound + "--vary friction=0.5 --out " + dir);
+  EXPECT_EQ(other.code, 2);
+  EXPECT_EQ(other.out, "scoutsim: sweep: " + dir +
+                           " holds another sweep (its sweep.json asks otherwise): choose another "
+                           "--out, or give --overwrite to replace it\n");
+  ASSERT_EQ(scoutsim(kBound + "--vary friction=0.5 --overwrite --out " + dir).code, 0);
+  EXPECT_EQ(cell(read_file(dir + "/results.csv"), 1, "friction"), "0.5");
+}
+
+// Each bad input: one line, a non-zero exit, and no run started.
+TEST(SweepCommand, BadInputIsOneLineBeforeAnyRun) {
+  const std::string dir = test::temp_dir("sweep_bad");
+  const struct {
+    std::string args, message;
+    int code;
+  } cases[] = {
+      {"--vary stance_torque_bak_nm=-40,-30", "--vary stance_torque_bak_nm=-40: unknown setting",
+       2},
+      {"--vary friction=0.6:0.4:0.1", "--vary friction=0.6:0.4:0.1: an empty range (HI < LO)", 2},
+      {"--vary friction=0.4:0.6", "LO:HI is sampled: give a STEP, or --samples N", 2},
+      {"--vary friction=0.4,x", "--vary friction=x: 'friction' needs", 2},
+      {"--vary model.body.mass_kg=20,-3",
+       "--vary 'model.body.mass_kg': models/scout2_planar.lua: field 'body.mass_kg' must be a "
+       "positive number (got -3)",
+       2},
+      {"--vary model.body.mas_kg=20", "--vary 'model.body.mas_kg': a model has no field", 2},
+      {"--samples 4", "sweep needs at least one --vary", 2},
+      {"--vary friction=0.4:0.6 --samples 0", "--samples needs a whole number >= 1", 2},
+      {"--vary friction=0.5 --seed 3", "--seed goes with --samples N", 2},
+      {"--vary friction=0.5 --jobs x", "--jobs needs a whole number >= 1", 2},
+  };
+  for (const auto& c : cases) {
+    const CliResult r = scoutsim("sweep examples/bound_open_loop.lua " + c.args + " --out " + dir);
+    EXPECT_EQ(r.code, c.code) << c.args << "\n" << r.out;
+    EXPECT_TRUE(has(r, c.message)) << c.args << "\n" << r.out;
+    EXPECT_EQ(lines(r.out).size(), 1u) << r.out;
+    EXPECT_FALSE(fs::exists(dir)) << c.args;
+  }
+  const CliResult missing = scoutsim("sweep examples/none.lua --vary friction=0.5 --out " + dir);
+  EXPECT_EQ(missing.code, 3) << missing.out;
+  EXPECT_TRUE(has(missing, "examples/none.lua")) << missing.out;
+  EXPECT_EQ(lines(missing.out).size(), 1u) << missing.out;
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST(SweepCommand, SamplesDrawFromRangesReproducibly) {
+  const std::string a = test::temp_dir("sweep_lhs_a"), b = test::temp_dir("sweep_lhs_b");
+  const std::string args =
+      "--vary friction=0.4:0.8 --vary stance_torque_back_nm=-45:-35:5 --samples 3 --seed 4 ";
+  ASSERT_EQ(scoutsim(kBound + args + "--out " + a).code, 0);
+  ASSERT_EQ(scoutsim(kBound + args + "--jobs 1 --out " + b).code, 0);
+  const std::string csv = read_file(a + "/results.csv");
+  EXPECT_EQ(csv, read_file(b + "/results.csv"));
+  EXPECT_EQ(lines(csv).size(), 4u);
+  for (size_t row = 1; row <= 3; ++row) {
+    const double f = std::stod(cell(csv, row, "friction"));
+    EXPECT_GE(f, 0.4);
+    EXPECT_LE(f, 0.8);
+    const std::string t = cell(csv, row, "stance_torque_back_nm");
+    EXPECT_TRUE(t == "-45" || t == "-40" || t == "-35") << t;
+  }
+}
+
+// Ctrl-C: the running runs end, the finished rows are written, exit 130; the same
+// command skips the finished runs. Runs 0 and 1 are short, run 2 long enough to be
+// under way when the signal comes.
+TEST(SweepCommand, InterruptStopsWithinASecondAndTheSameCommandResumes) {
+  const std::string dir = test::temp_dir("sweep_interrupt");
+  const std::string cmd = std::string(SCOUTSIM_BIN) +
+                          " sweep examples/bound_open_loop.lua --quiet "
+                          "--vary duration_s=0.2,0.3,400 --jobs 2 --out " +
+                          dir;
+  const std::string interrupt = cmd + " & pid=$!; " +
+                                test::wait_for_file(dir + "/runs/0002/log.csv.partial") +
+                                "start=$(date +%s%N); kill -INT $pid; wait $pid; code=$?; "
+                                "echo \"code $code ms $(( ($(date +%s%N) - start) / 1000000 ))\"";
+  const CliResult r = test::shell(interrupt);
+  ASSERT_TRUE(has(r, "code 130 ms ")) << r.out;
+  EXPECT_LT(std::stoi(r.out.substr(r.out.find(" ms ") + 4)), 1000) << r.out;
+  EXPECT_TRUE(has(r, "scoutsim: sweep stopped: 2 of 3 runs finished, their rows in " + dir +
+                         "/results.csv; the same command resumes"))
+      << r.out;
+  const std::string csv = read_file(dir + "/results.csv");
+  ASSERT_EQ(lines(csv).size(), 4u) << csv;
+  EXPECT_EQ(cell(csv, 1, "status"), "\"ok\"");
+  EXPECT_EQ(cell(csv, 3, "status"), "\"interrupted\"");
+  EXPECT_FALSE(fs::exists(dir + "/runs/0002/sweep_run.json"));
+  // Again: runs 0 and 1 are not run a second time.
+  const auto kept = fs::last_write_time(dir + "/runs/0000/sweep_run.json");
+  const CliResult again = test::shell(interrupt);
+  ASSERT_TRUE(has(again, "code 130 ms ")) << again.out;
+  EXPECT_TRUE(has(again, "sweep stopped: 2 of 3 runs finished")) << again.out;
+  EXPECT_EQ(fs::last_write_time(dir + "/runs/0000/sweep_run.json"), kept);
+}
+
+// --dask writes the batch file of the unfinished runs, then starts the runner; a
+// missing runner or an unreachable scheduler is one line and a non-zero exit.
+TEST(SweepCommand, DaskBatchListsTheUnfinishedRunsForTheRunner) {
+  const std::string dir = test::temp_dir("sweep_dask_batch");
+  const std::string vary = "--vary friction=0.4,0.5 ";
+  ASSERT_EQ(scoutsim(kBound + vary + "--out " + dir).code, 0);
+  fs::remove(dir + "/runs/0001/sweep_run.json");
+  const CliResult r = scoutsim(kBound + vary + "--dask tcp://unreachable:1 --out " + dir,
+                               "SCOUTSIM_PYTHON_DIR=/nonexistent");
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_EQ(r.out,
+            "scoutsim: error: --dask: the Dask runner /nonexistent/scoutsim/dask_runner.py is not "
+            "there (the Python side of scoutsim, bindings/python)\n");
+  const std::string batch = read_file(dir + "/dask_batch.json");
+  EXPECT_TRUE(has(CliResult{0, batch}, "{\"scoutsim\": \"" + fs::canonical(SCOUTSIM_BIN).string() +
+                                           "\", \"cwd\": \"" + fs::current_path().string() +
+                                           "\", \"runs\": [\n"))
+      << batch;
+  EXPECT_TRUE(has(CliResult{0, batch},
+                  "{\"id\": \"0001\", \"dir\": \"" + dir +
+                      "/runs/0001\", \"args\": [\"run\", \"examples/bound_open_loop.lua\", "
+                      "\"--quiet\", \"--out\", \"{out}\", \"--set\", \"duration_s=0.3\", "
+                      "\"--set\", \"friction=0.5\"]}"))
+      << batch;
+  EXPECT_FALSE(has(CliResult{0, batch}, "\"0000\"")) << batch;  // finished: skipped
+}
+
+TEST(SweepCommand, UnreachableSchedulerIsOneLineAndNonZero) {
+  const std::string dir = test::temp_dir("sweep_dask_unreachable");
+  const CliResult r =
+      scoutsim(kBound + "--vary friction=0.4 --dask tcp://127.0.0.1:9 --out " + dir);
+  EXPECT_NE(r.code, 0);
+  EXPECT_EQ(lines(r.out).size(), 1u) << r.out;
+  const bool runner =
+      fs::exists(std::string(SCOUT_SOURCE_DIR) + "/bindings/python/scoutsim/dask_runner.py");
+  EXPECT_TRUE(runner ? has(r, "scoutsim: cannot reach the Dask scheduler at tcp://127.0.0.1:9")
+                     : has(r, "dask_runner.py is not there"))
+      << r.out;
+  EXPECT_FALSE(fs::exists(dir + "/runs/0000/sweep_run.json"));
+}
+
+// A runner keeping the contract (tests/data/fake_dask: no Dask, runs finished in
+// reverse order) gives the local pool's results.csv byte for byte, and its exit 2
+// for an unreachable scheduler is the sweep's.
+TEST(SweepCommand, ARunnerKeepingTheContractGivesTheLocalResults) {
+  const std::string local = test::temp_dir("sweep_local"), dask = test::temp_dir("sweep_fake");
+  const std::string vary = "--vary friction=0.4,0.5 --vary angle_mode=leg,bogus ";
+  ASSERT_EQ(scoutsim(kBound + vary + "--out " + local).code, 0);
+  const std::string env = std::string("SCOUTSIM_PYTHON_DIR=") + SCOUT_TEST_DATA + "/fake_dask";
+  const CliResult r = scoutsim(kBound + vary + "--dask tcp://fake:1 --out " + dask, env);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(read_file(dask + "/results.csv"), read_file(local + "/results.csv"));
+  const CliResult unreachable =
+      scoutsim(kBound + "--vary friction=0.4 --dask tcp://unreachable:1 --out " + dask + "_u", env);
+  EXPECT_EQ(unreachable.code, 2);
+  EXPECT_EQ(unreachable.out,
+            "scoutsim: cannot reach the Dask scheduler at tcp://unreachable:1: timed out\n");
+}
+
+}  // namespace
+}  // namespace scout
