@@ -14,6 +14,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)  # scoutsim tune
 
 # Where models/, scripts/ and examples/ are found when a path is not found relative
 # to the scenario or the working directory.
@@ -49,7 +50,7 @@ add_library(scoutsim_engine STATIC
   engine/leg_pair.cpp engine/turn_metrics.cpp engine/posture.cpp
   engine/gait_failure.cpp engine/touchdown_metrics.cpp engine/unison_metrics.cpp engine/json.cpp
   engine/output_dir.cpp engine/model_json.cpp engine/sweep_plan.cpp
-  engine/sweep_results.cpp
+  engine/sweep_results.cpp engine/tune_objective.cpp
 )
 
 target_include_directories(scoutsim_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -74,8 +75,8 @@ add_subdirectory(render)
 # ---- command line -----------------------------------------------------------------
 add_executable(scoutsim app/main.cpp app/cli.cpp app/usage.cpp app/view_command.cpp
                app/reference.cpp app/scenario_setup.cpp app/run_pool.cpp app/sweep_runs.cpp
-               app/sweep_command.cpp)
-target_link_libraries(scoutsim PRIVATE scoutsim_bindings scoutsim_render)
+               app/sweep_command.cpp app/tune_command.cpp)
+target_link_libraries(scoutsim PRIVATE scoutsim_bindings scoutsim_render PkgConfig::NLOPT)
 # Where `sweep --dask` finds the Python side (bindings/python/scoutsim/dask_runner.py).
 target_compile_definitions(scoutsim PRIVATE
   SCOUTSIM_PYTHON_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bindings/python")

@@ -16,6 +16,7 @@
 #include "app/reference.h"
 #include "app/scenario_setup.h"
 #include "app/sweep_command.h"
+#include "app/tune_command.h"
 #include "app/usage.h"
 #include "app/view_command.h"
 #include "bindings/scenario_loader.h"
@@ -436,6 +437,8 @@ int cli_main(const std::vector<std::string>& args) {
     if (!args.empty() && args[0] == "view") return cmd_view({args.begin() + 1, args.end()});
     if (!args.empty() && args[0] == "sweep") return cmd_sweep({args.begin() + 1, args.end()});
     if (args.size() >= 2 && args[0] == "help" && args[1] == "sweep") return cmd_sweep({"--help"});
+    if (!args.empty() && args[0] == "tune") return cmd_tune({args.begin() + 1, args.end()});
+    if (args.size() >= 2 && args[0] == "help" && args[1] == "tune") return cmd_tune({"--help"});
     if (!args.empty() && args[0] == "reference")
       return cmd_reference({args.begin() + 1, args.end()});
     if (args.size() >= 2 && args[0] == "help" && args[1] == "reference")

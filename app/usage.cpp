@@ -14,6 +14,8 @@ const char* const kUsage =
     "  view DIR          write DIR/view.html, a page that replays the run in a browser\n"
     "  sweep SCENARIO --vary NAME=VALUES ... --out DIR\n"
     "                    many runs in parallel, a row each in DIR/results.csv\n"
+    "  tune SCENARIO --vary NAME=LO:HI ... --target FIELD=VALUE[+-TOL] ... --out DIR\n"
+    "                    search the values that meet targets on the summary's figures\n"
     "  reference model|scenario\n"
     "                    print every field of a model or scenario file (Markdown)\n"
     "  bench-render SCENARIO\n"
@@ -106,6 +108,30 @@ const char* const kSweepUsage =
     "Exit status: 0 every run was carried out (failed runs included), 2 bad usage (an\n"
     "unknown NAME, a bad value or range: before any run), 3 a file could not be loaded\n"
     "or written, 130/143 stopped.\n";
+
+const char* const kTuneUsage =
+    "usage: scoutsim tune SCENARIO --vary NAME=LO:HI [--vary ...] --out DIR\n"
+    "           (--target FIELD=VALUE[+-TOL] ... | --maximize FIELD | --minimize FIELD)\n"
+    "           [--constraint FIELD<=V | FIELD>=V ...] [--samples N] [--evals M] [--seed S]\n"
+    "           [--set NAME=VALUE ...] [--duration S] [--jobs N] [--overwrite] [--quiet]\n"
+    "\n"
+    "Searches the varied values (NAME as for --set, within LO:HI) for runs whose summary\n"
+    "figures (FIELD: a column of a sweep's results.csv, e.g. mean_speed_mps,\n"
+    "pitch_amplitude_deg, legs.back.mean_stance_s) meet the targets (VALUE within TOL,\n"
+    "written +-TOL or \u00b1TOL), or maximise or minimise one, while the constraints hold.\n"
+    "First N runs (default: twice the cores, at least 4 per varied name) of a Latin\n"
+    "hypercube on every core, then NLopt's Nelder-Mead from the best, one run at a time,\n"
+    "up to M runs in all (default 40); it stops early once every target is within its\n"
+    "tolerance. A run that crashed or failed scores worse than any other; a broken\n"
+    "constraint costs 1000 plus its excess squared (docs/sweeps.md).\n"
+    "\n"
+    "Prints each run and the best; writes DIR/history.csv (every run: values, score,\n"
+    "the goal's figures, status, folder) and DIR/tune.json (what was asked, the best\n"
+    "values, its figures and its folder DIR/runs/NNNN).\n"
+    "\n"
+    "Exit status: 0 searched (tune.json says whether the targets were met), 2 bad usage\n"
+    "(an unknown FIELD or NAME, a bad range: before any run), 3 a file could not be\n"
+    "loaded or written, 130/143 stopped by Ctrl-C/SIGTERM (the best so far written).\n";
 
 const char* const kBenchUsage =
     "usage: scoutsim bench SCENARIO [--repeat N] [--duration S] [--set NAME=VALUE ...]\n"

@@ -11,5 +11,6 @@ extern const char* const kCheckUsage;
 extern const char* const kStanceUsage;
 extern const char* const kViewUsage;
 extern const char* const kSweepUsage;
+extern const char* const kTuneUsage;
 
 }  // namespace scout::usage
