@@ -25,7 +25,7 @@ foreach(src ${_test_sources})
 endforeach()
 
 # The offscreen-frame, plot and view tests use the render library (PNG files, the page).
-foreach(name render plot log_table model_json view_page view_browser)
+foreach(name render plot plot_sweep log_table model_json view_page view_browser)
   if(TARGET ${name}_test)
     target_link_libraries(${name}_test PRIVATE scoutsim_render)
   endif()

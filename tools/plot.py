@@ -16,6 +16,12 @@ present). Figures, written to OUT (default DIR/plots):
   stance.png         when DIR holds a stance.csv (scoutsim stance): the simulated
                      stance against the analytic model
 
+A sweep folder (scoutsim sweep, it holds sweep.json and results.csv) gets instead
+sweep_FIGURE.png per summary figure (default mean_speed_mps, pitch_amplitude_deg,
+pitch_period_s; --figure NAME for any column of results.csv) against the varied
+values: a line for one varied name, a heat map for two; crashed runs marked
+(tools/plot_sweep.py).
+
 Titles name the scenario (its description and file, from summary.json) and cite a
 thesis figure only when the scenario says which one it reproduces (figure = "2-17").
 Several DIRs overlay their runs, one colour and legend entry per run, in
@@ -576,7 +582,36 @@ def parse(argv):
     p.add_argument("--from", dest="t0", type=float, metavar="S", help="window start, s")
     p.add_argument("--to", dest="t1", type=float, metavar="S", help="window end, s")
     p.add_argument("--dpi", type=int, default=110, help="pixels per inch (default 110)")
+    p.add_argument("--figure", metavar="NAME", action="append", default=[],
+                   help="a sweep folder: plot this column of results.csv (repeatable; "
+                        "default mean_speed_mps, pitch_amplitude_deg, pitch_period_s)")
     return p.parse_args(argv)
+
+
+def sweep_main(args):
+    """The figures of a sweep folder (tools/plot_sweep.py)."""
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import plot_sweep
+    try:
+        sweep = plot_sweep.Sweep(args.run_dir)
+        plot_sweep.figure_names(sweep, args.figure)
+    except plot_sweep.SweepError as e:
+        print(f"scoutsim plot: error: {e}", file=sys.stderr)
+        return 3 if "cannot read" in str(e) or "damaged" in str(e) else 2
+    out_dir = args.out or os.path.join(args.run_dir, "plots")
+    try:
+        os.makedirs(out_dir, exist_ok=True)
+    except OSError as e:
+        print(f"scoutsim plot: error: cannot create {out_dir}: {e.strerror}", file=sys.stderr)
+        return 3
+    start_matplotlib()
+    title = f"{sweep.asked.get('scenario', '')}: {len(sweep.rows)} runs ({args.run_dir})"
+    figs = Figures(out_dir, title, args.dpi)
+    plot_sweep.draw(sys.modules[__name__], figs, sweep, args.figure)
+    with open(os.path.join(out_dir, "plots.json"), "w") as f:
+        json.dump({"sweep": args.run_dir, "figures": figs.written}, f, indent=1)
+        f.write("\n")
+    return 0
 
 
 def main(argv):
@@ -587,6 +622,12 @@ def main(argv):
     if len(args.run_dirs) > 1:
         return overlay(args)
     args.run_dir = args.run_dirs[0]
+    if os.path.isfile(os.path.join(args.run_dir, "sweep.json")):
+        return sweep_main(args)
+    if args.figure:
+        print("scoutsim plot: --figure is for a sweep folder (one with sweep.json)",
+              file=sys.stderr)
+        return 2
     log_path = os.path.join(args.run_dir, "log.csv")
     stance_path = os.path.join(args.run_dir, "stance.csv")
     has_stance = os.path.exists(stance_path)
