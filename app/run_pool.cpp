@@ -115,7 +115,29 @@ int exit_code_of(int status) {
   return -1;
 }
 
+// SIGCHLD blocked while it lives, so that the pool sleeps until a child ends (or a
+// stop signal's handler runs) instead of polling.
+struct ChildSignalBlocked {
+  ChildSignalBlocked() {
+    sigset_t chld;
+    sigemptyset(&chld);
+    sigaddset(&chld, SIGCHLD);
+    sigprocmask(SIG_BLOCK, &chld, &previous);
+  }
+  ~ChildSignalBlocked() { sigprocmask(SIG_SETMASK, &previous, nullptr); }
+  // Waits up to `ms` for a child to end; a stop signal cuts it short (EINTR).
+  static void wait_for_child(long ms) {
+    sigset_t chld;
+    sigemptyset(&chld);
+    sigaddset(&chld, SIGCHLD);
+    const timespec timeout{0, ms * 1000000L};
+    sigtimedwait(&chld, nullptr, &timeout);
+  }
+  sigset_t previous;
+};
+
 bool run_pool(const std::vector<PoolJob>& jobs, const PoolOptions& o) {
+  const ChildSignalBlocked blocked;
   const std::string exe = self_exe();
   std::vector<std::string> stderr_files;
   for (const PoolJob& j : jobs) stderr_files.push_back(j.dir + ".stderr");
@@ -143,7 +165,7 @@ bool run_pool(const std::vector<PoolJob>& jobs, const PoolOptions& o) {
       if (o.on_done) o.on_done(jobs[i], code);
       continue;
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ChildSignalBlocked::wait_for_child(200);
     if (o.on_wait && Clock::now() - last_wait > std::chrono::milliseconds(200)) {
       last_wait = Clock::now();
       o.on_wait();
