@@ -43,7 +43,8 @@ bool run_pool(const std::vector<PoolJob>& jobs, const PoolOptions& options);
 // is inherited. Throws Error when it cannot start.
 int spawn_with_stdout_pipe(const std::vector<std::string>& argv, int& stdout_fd);
 
-// An exit status from waitpid as a number: the exit code, or -N for signal N.
+// An exit status from waitpid as a number: the exit code, or 128 + N for signal N
+// (as a shell, and the Dask runner, write it).
 int exit_code_of(int wait_status);
 
 }  // namespace scout

@@ -92,7 +92,7 @@ void judge(RunRecord& r, const Json& summary, const std::string& stderr_text) {
     r.error = first_line(summary["error"].get<std::string>());
   if (r.error.empty()) r.error = first_line(stderr_text);
   if (r.error.empty())
-    r.error = r.exit_code < 0    ? "ended by signal " + std::to_string(-r.exit_code)
+    r.error = r.exit_code > 128  ? "ended by signal " + std::to_string(r.exit_code - 128)
               : r.exit_code == 0 ? "no summary.json written"
                                  : "exit code " + std::to_string(r.exit_code);
 }

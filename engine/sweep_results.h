@@ -27,7 +27,7 @@ struct RunRecord {
   std::string dir;                  // "runs/0007", relative to the sweep folder
   std::vector<std::string> values;  // the varied values, as --set took them
   bool finished = false;            // sweep_run.json is there
-  int exit_code = 0;                // the run's; -N: ended by signal N
+  int exit_code = 0;                // the run's; 128 + N: ended by signal N
   std::string status;               // ok, crashed, error, interrupted ("" unfinished)
   std::string error;                // the error's first line (error, interrupted)
   std::vector<Figure> figures;      // empty when the run wrote no summary

@@ -57,7 +57,7 @@ TEST(SweepResults, StatusComesFromTheExitCodeTheSummaryAndStderr) {
                  "\"error\": \"scripts/x.lua:3: boom\\nstack traceback\"");
   make_run(dir, "0002", failed, 1, "scoutsim: error: scripts/x.lua:3: boom\n");
   make_run(dir, "0003", "", 3, "scoutsim: error: cannot open models/none.lua\n");
-  make_run(dir, "0004", "", -11, "");  // killed by SIGSEGV, nothing written
+  make_run(dir, "0004", "", 139, "");  // killed by SIGSEGV, nothing written
   make_run(dir, "0005", "{\"mean_sp", 0, "");
   std::string stopped = kSummary;
   stopped.replace(stopped.find("\"interrupted\": false"), 20,
@@ -104,11 +104,11 @@ TEST(SweepResults, RunStatusIsWrittenWholeUnderItsFinalName) {
   const std::string dir = test::temp_dir("sweep_results_status_file");
   std::filesystem::create_directories(dir);
   EXPECT_FALSE(run_finished(dir));
-  write_run_status(dir, -15, "line one\n\"two\"\n");
+  write_run_status(dir, 143, "line one\n\"two\"\n");
   EXPECT_TRUE(run_finished(dir));
   EXPECT_FALSE(std::filesystem::exists(dir + "/sweep_run.json.tmp"));
   EXPECT_EQ(test::read_file(dir + "/sweep_run.json"),
-            "{\"exit_code\": -15, \"stderr\": \"line one\\u000a\\\"two\\\"\\u000a\"}\n");
+            "{\"exit_code\": 143, \"stderr\": \"line one\\u000a\\\"two\\\"\\u000a\"}\n");
 }
 
 }  // namespace

@@ -36,9 +36,10 @@ def main():
                     shutil.copy(os.path.join(tmp, name), os.path.join(run["dir"], name))
         status = os.path.join(run["dir"], "sweep_run.json")
         with open(status + ".tmp", "w") as f:
-            json.dump({"exit_code": r.returncode, "stderr": r.stderr}, f)
+            code = r.returncode if r.returncode >= 0 else 128 - r.returncode
+            json.dump({"exit_code": code, "stderr": r.stderr}, f)
         os.replace(status + ".tmp", status)
-        print("done %s %d" % (run["id"], r.returncode), flush=True)
+        print("done %s %d" % (run["id"], code), flush=True)
     return 0
 
 
