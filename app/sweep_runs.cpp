@@ -50,7 +50,11 @@ class ProgressPrinter {
     if (r.status == "error") ++o_.progress.failed;
     show(o_.progress.done == o_.progress.total);
   }
-  void tick() { show(false); }
+  // Between runs: the ETA (nothing before the first run of this session ends, so that
+  // an error that comes first, an unreachable scheduler, is the only line).
+  void tick() {
+    if (o_.progress.done > o_.progress.skipped) show(false);
+  }
 
  private:
   double elapsed_s() const {
