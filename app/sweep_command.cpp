@@ -1,5 +1,6 @@
 #include "app/sweep_command.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -84,6 +85,8 @@ SweepPlan make_plan(const SweepOptions& o, std::vector<VarySpec>& specs) {
       throw UsageError("--sampling " + o.sampling + " needs --samples N");
     return grid_plan(specs);
   }
+  if (std::none_of(specs.begin(), specs.end(), [](const VarySpec& v) { return v.range; }))
+    throw UsageError("--samples draws from ranges: give at least one --vary NAME=LO:HI");
   const Sampling s = o.sampling.empty() ? Sampling::latin_hypercube : parse_sampling(o.sampling);
   if (s == Sampling::grid) throw UsageError("--sampling grid takes no --samples");
   const int n = whole_number("--samples", o.samples, 1);

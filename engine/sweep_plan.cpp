@@ -37,6 +37,7 @@ void parse_range(VarySpec& v, const std::vector<std::string>& parts) {
   for (size_t i = 0; i < parts.size(); ++i)
     if (!parse_number(parts[i], n[i]))
       fail(v.text, std::string(what[i]) + " is not a number (got '" + parts[i] + "')");
+  v.range = true;
   v.lo = n[0];
   v.hi = n[1];
   if (v.hi < v.lo) fail(v.text, "an empty range (HI < LO)");

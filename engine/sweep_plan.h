@@ -16,6 +16,7 @@ struct VarySpec {
   std::string text;                 // as given, for sweep.json and errors
   std::string name;                 // what --set calls it
   std::vector<std::string> values;  // the list or the grid's points (empty: continuous)
+  bool range = false;               // LO:HI or LO:HI:STEP (not a list)
   bool continuous = false;          // LO:HI without a step
   double lo = 0, hi = 0;            // the range's ends (ranges only), in NAME's unit
 };

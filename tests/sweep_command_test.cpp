@@ -137,6 +137,8 @@ TEST(SweepCommand, BadInputIsOneLineBeforeAnyRun) {
        2},
       {"--vary model.body.mas_kg=20", "--vary 'model.body.mas_kg': a model has no field", 2},
       {"--samples 4", "sweep needs at least one --vary", 2},
+      {"--vary friction=0.4,0.5 --samples 4",
+       "--samples draws from ranges: give at least one --vary NAME=LO:HI", 2},
       {"--vary friction=0.4:0.6 --samples 0", "--samples needs a whole number >= 1", 2},
       {"--vary friction=0.5 --seed 3", "--seed goes with --samples N", 2},
       {"--vary friction=0.5 --jobs x", "--jobs needs a whole number >= 1", 2},

@@ -35,6 +35,9 @@ TEST(SweepPlan, ParsesListsAndGridsWithTheirEndIncluded) {
   EXPECT_EQ(tenths.values.back(), "1");
   const VarySpec range = parse_vary("model.body.mass_kg=18:22");
   EXPECT_TRUE(range.continuous);
+  EXPECT_TRUE(range.range);
+  EXPECT_TRUE(grid.range);
+  EXPECT_FALSE(list.range);
   EXPECT_EQ(range.name, "model.body.mass_kg");
   EXPECT_DOUBLE_EQ(range.lo, 18);
   EXPECT_DOUBLE_EQ(range.hi, 22);
