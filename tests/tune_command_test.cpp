@@ -66,6 +66,23 @@ TEST(TuneCommand, FirstStageThenLocalSearchAndTheBestIsTheLowestScore) {
   EXPECT_TRUE(has(r, "tune: best of " + std::to_string(h.size() - 1) + " runs: ")) << r.out;
 }
 
+// Ctrl-C during the first stage: the runs end, what was found is written, exit 130.
+TEST(TuneCommand, InterruptWritesWhatWasFoundAndExits130) {
+  const std::string dir = test::temp_dir("tune_interrupt");
+  const CliResult r =
+      test::shell(std::string(SCOUTSIM_BIN) +
+                  " tune examples/bound_open_loop.lua --duration 400 --vary friction=0.4:0.6 "
+                  "--maximize distance_m --samples 2 --jobs 2 --quiet --out " +
+                  dir + " & pid=$!; " + test::wait_for_file(dir + "/runs/0001/log.csv.partial") +
+                  "kill -INT $pid; wait $pid; echo \"code $?\"");
+  EXPECT_TRUE(has(r, "code 130")) << r.out;
+  EXPECT_TRUE(has(r, "tune: best of 2 runs: ")) << r.out;
+  const nlohmann::json tune = nlohmann::json::parse(test::read_file(dir + "/tune.json"));
+  EXPECT_TRUE(tune["stopped"].get<bool>());
+  EXPECT_EQ(tune["best"]["status"].get<std::string>(), "interrupted");
+  EXPECT_FALSE(tune["best"]["feasible"].get<bool>());
+}
+
 TEST(TuneCommand, BadGoalsAndRangesAreOneLineBeforeAnyRun) {
   const std::string dir = test::temp_dir("tune_bad");
   const std::string base = "tune examples/bound_open_loop.lua --out " + dir + " ";
