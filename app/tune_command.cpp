@@ -184,6 +184,10 @@ class Tuner {
                      const std::string& stage) {
     Eval e;
     e.run = read_run(o_.out_dir, run, values);
+    if (e.run.status.empty()) {  // stopped (Ctrl-C) before it wrote a summary
+      e.run.status = "interrupted";
+      e.run.error = "stopped before it wrote a summary";
+    }
     e.score = score_run(objective_, e.run);
     e.stage = stage;
     evals_.push_back(e);

@@ -148,7 +148,12 @@ RunRecord read_run(const std::string& sweep_dir, const std::string& id,
     }
   }
   if (!r.finished) {
-    if (summary.is_object() && summary.value("interrupted", false)) judge(r, summary, "");
+    if (summary.is_object() && summary.value("interrupted", false)) {
+      judge(r, summary, "");
+    } else if (std::filesystem::is_directory(dir)) {  // started, ended before its summary
+      r.status = "interrupted";
+      r.error = "stopped before it wrote a summary";
+    }
     return r;
   }
   std::string stderr_text;

@@ -41,8 +41,8 @@ void write_run_status(const std::string& run_dir, int exit_code, const std::stri
 bool run_finished(const std::string& run_dir);
 
 // Reads run `id` of the sweep in `sweep_dir`. Never throws: a damaged file makes the
-// run an error naming the file. An unfinished run is "interrupted" when its summary
-// says so (stopped by Ctrl-C), else its status stays "".
+// run an error naming the file. An unfinished run (read once the sweep has stopped)
+// is "interrupted" when it has a folder, else its status stays "" (never started).
 RunRecord read_run(const std::string& sweep_dir, const std::string& id,
                    const std::vector<std::string>& values);
 

@@ -63,7 +63,7 @@ TEST(SweepResults, StatusComesFromTheExitCodeTheSummaryAndStderr) {
   stopped.replace(stopped.find("\"interrupted\": false"), 20,
                   "\"interrupted\": true, \"stopped_at_s\": 0.25");
   make_run(dir, "0006", stopped, 0, "", false);
-  make_run(dir, "0007", kSummary, 0, "", false);  // under way: no row yet
+  make_run(dir, "0007", "", 0, "", false);  // stopped before its summary
 
   const std::vector<std::pair<std::string, std::string>> want = {
       {"ok", ""},
@@ -73,7 +73,8 @@ TEST(SweepResults, StatusComesFromTheExitCodeTheSummaryAndStderr) {
       {"error", "ended by signal 11"},
       {"error", "runs/0005/summary.json: not valid JSON"},
       {"interrupted", "interrupted at t = 0.25 s"},
-      {"", ""}};
+      {"interrupted", "stopped before it wrote a summary"},
+      {"", ""}};  // 0008: never started, no folder
   for (size_t i = 0; i < want.size(); ++i) {
     const RunRecord r = read_run(dir, "000" + std::to_string(i), {});
     EXPECT_EQ(r.status, want[i].first) << i;
