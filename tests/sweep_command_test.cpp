@@ -177,7 +177,7 @@ TEST(SweepCommand, SamplesDrawFromRangesReproducibly) {
 
 // Ctrl-C: the running runs end, the finished rows are written, exit 130; the same
 // command skips the finished runs. Runs 0 and 1 are short, run 2 long enough to be
-// under way when the signal comes.
+// under way when the signal comes (sent once 0 and 1 are done and 2 has begun).
 TEST(SweepCommand, InterruptStopsWithinASecondAndTheSameCommandResumes) {
   const std::string dir = test::temp_dir("sweep_interrupt");
   const std::string cmd = std::string(SCOUTSIM_BIN) +
@@ -185,6 +185,8 @@ TEST(SweepCommand, InterruptStopsWithinASecondAndTheSameCommandResumes) {
                           "--vary duration_s=0.2,0.3,400 --jobs 2 --out " +
                           dir;
   const std::string interrupt = cmd + " & pid=$!; " +
+                                test::wait_for_file(dir + "/runs/0000/sweep_run.json") +
+                                test::wait_for_file(dir + "/runs/0001/sweep_run.json") +
                                 test::wait_for_file(dir + "/runs/0002/log.csv.partial") +
                                 "start=$(date +%s%N); kill -INT $pid; wait $pid; code=$?; "
                                 "echo \"code $code ms $(( ($(date +%s%N) - start) / 1000000 ))\"";
