@@ -10,5 +10,7 @@ extern const char* const kBenchRenderUsage;
 extern const char* const kCheckUsage;
 extern const char* const kStanceUsage;
 extern const char* const kViewUsage;
+extern const char* const kSweepUsage;
+extern const char* const kTuneUsage;
 
 }  // namespace scout::usage
