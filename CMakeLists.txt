@@ -48,7 +48,7 @@ add_library(scoutsim_engine STATIC
   engine/runner.cpp
   engine/leg_pair.cpp engine/turn_metrics.cpp engine/posture.cpp
   engine/gait_failure.cpp engine/touchdown_metrics.cpp engine/unison_metrics.cpp engine/json.cpp
-  engine/output_dir.cpp engine/model_json.cpp
+  engine/output_dir.cpp engine/model_json.cpp engine/log_row.cpp
 )
 
 target_include_directories(scoutsim_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -62,6 +62,7 @@ add_library(scoutsim_bindings STATIC
   bindings/model_loader.cpp
   bindings/scenario_loader.cpp
   bindings/lua_controller.cpp
+  bindings/run_setup.cpp
 )
 target_include_directories(scoutsim_bindings PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(scoutsim_bindings PUBLIC scoutsim_engine PRIVATE PkgConfig::LUA)
@@ -74,6 +75,27 @@ add_subdirectory(render)
 add_executable(scoutsim app/main.cpp app/cli.cpp app/usage.cpp app/view_command.cpp
                app/reference.cpp)
 target_link_libraries(scoutsim PRIVATE scoutsim_bindings scoutsim_render)
+
+# ---- Python module: bindings/python (pybind11, Debian's python3) ------------------
+option(SCOUTSIM_PYTHON "Build the Python module" ON)
+if(SCOUTSIM_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)  # the python3 that sees Debian's numpy
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG)
+  if(Python_FOUND AND pybind11_FOUND)
+    # The extension links the static libraries into a shared object.
+    set_target_properties(scoutsim_engine scoutsim_bindings PROPERTIES
+                          POSITION_INDEPENDENT_CODE ON)
+    add_subdirectory(bindings/python)
+  else()
+    message(STATUS "Python module not built: needs pybind11-dev and python3-dev "
+                   "(tools/install-deps.sh)")
+    set(SCOUTSIM_PYTHON OFF)
+  endif()
+endif()
 
 # ---- tests ------------------------------------------------------------------------
 option(SCOUTSIM_TESTS "Build the tests" ON)

@@ -16,12 +16,10 @@
 #include "app/reference.h"
 #include "app/usage.h"
 #include "app/view_command.h"
-#include "bindings/lua_controller.h"
-#include "bindings/model_loader.h"
+#include "bindings/run_setup.h"
 #include "bindings/scenario_loader.h"
 #include "engine/bare_physics.h"
 #include "engine/error.h"
-#include "engine/model_override.h"
 #include "engine/runner.h"
 #include "engine/stance_check.h"
 #include "render/camera.h"
@@ -39,10 +37,6 @@ using usage::kCheckUsage;
 using usage::kRunUsage;
 using usage::kStanceUsage;
 using usage::kUsage;
-
-struct UsageError : Error {
-  using Error::Error;
-};
 
 struct Options {
   std::string command, scenario, out_dir;
@@ -117,53 +111,15 @@ Options parse(const std::vector<std::string>& args) {
   return o;
 }
 
-void apply_sets(Scenario& sc, const std::vector<std::string>& sets) {
-  for (const std::string& s : sets) {
-    const size_t eq = s.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw UsageError("--set needs NAME=VALUE (got '" + s + "')");
-    std::string error;
-    if (!set_scenario_value(sc, s.substr(0, eq), parse_value(s.substr(eq + 1)), error)) {
-      std::string known;
-      for (const std::string& n : settable_names(sc)) known += (known.empty() ? "" : ", ") + n;
-      throw UsageError("--set " + s + ": " + error + " (settable: " + known +
-                       ", and model.<field> for any model field, docs/model_reference.md)");
-    }
-  }
-}
-
 std::string default_out_dir(const std::string& scenario) {
   return "out/" + std::filesystem::path(scenario).stem().string();
 }
 
-struct Loaded {
-  Scenario scenario;
-  Model model;
-  std::unique_ptr<Controller> controller;
-};
+using Loaded = RunSetup;
 
 Loaded load(const Options& o) {
   if (o.scenario.empty()) throw UsageError(o.command + " needs a SCENARIO file");
-  Loaded l;
-  l.scenario = load_scenario(o.scenario);
-  std::vector<std::string> scenario_sets, model_sets;
-  for (const std::string& set : o.sets)
-    (set.rfind(kModelPrefix, 0) == 0 ? model_sets : scenario_sets).push_back(set);
-  apply_sets(l.scenario, scenario_sets);
-  l.model = load_model(l.scenario.model_path, l.scenario.model_path);
-  for (const std::string& set : model_sets) {
-    const size_t eq = set.find('=');
-    if (eq == std::string::npos) throw UsageError("--set needs NAME=VALUE (got '" + set + "')");
-    try {
-      const size_t from = std::strlen(kModelPrefix);
-      set_model_value(l.model, set.substr(from, eq - from), parse_value(set.substr(eq + 1)));
-    } catch (const ModelError& e) {
-      throw UsageError(std::string("--set ") + e.what());
-    }
-  }
-  l.controller = make_lua_controller(l.scenario.controller_path, l.scenario.params,
-                                     static_cast<long long>(l.scenario.seed));
-  return l;
+  return load_run(o.scenario, o.sets);
 }
 
 // ---- frames ----------------------------------------------------------------------

@@ -24,6 +24,13 @@ class ScriptError : public Error {
   using Error::Error;
 };
 
+// A name or value given on the command line or through the Python module (`--set`,
+// an option) is wrong; the message says which and why.
+class UsageError : public Error {
+ public:
+  using Error::Error;
+};
+
 // An output file could not be written (a full disk, a file size limit, ...). The
 // message names the file and the system's reason.
 class OutputError : public Error {

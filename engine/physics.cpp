@@ -4,7 +4,6 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdarg>
 #include <iomanip>
@@ -21,17 +20,24 @@ constexpr int kMaxBodyContacts = 4;
 constexpr double kMaxStartPenetration_m = 0.002;  // m, a toe may start this far in the ground
 
 // ODE reports solver hiccups ("LCP internal error") through a process-wide hook;
-// they are counted, not printed, and a run's summary mentions them.
-std::atomic<long> g_solver_messages{0};
+// they are counted, not printed, and a run's summary mentions them. The hook runs on
+// the thread that steps the world, so a per-thread count keeps runs on different
+// threads (the Python module) from seeing each other's messages.
+thread_local long t_solver_messages = 0;
 
-void count_message(int, const char*, va_list) { ++g_solver_messages; }
+void count_message(int, const char*, va_list) { ++t_solver_messages; }
 
+// ODE is initialised once per process, and its per-thread data once per thread that
+// builds a world (ODE requires both; Debian's libode has no thread-local collision
+// caches, and scoutsim only collides primitives with the plane, which keep none).
 void init_ode_once() {
   static std::once_flag flag;
   std::call_once(flag, [] {
     dInitODE2(0);
     dSetMessageHandler(&count_message);
   });
+  thread_local const bool allocated = dAllocateODEDataForThread(dAllocateMaskAll) != 0;
+  if (!allocated) throw Error("ODE could not allocate its data for this thread");
 }
 
 Eigen::Vector3d to_eigen(const dReal* v) { return {v[0], v[1], v[2]}; }
@@ -107,10 +113,16 @@ struct Physics::Impl {
   bool body_contact = false;  // the torso touched the ground in the latest step
   double stop_dt_s = 0;       // dt the leg stops' softness was last set for
 
+  // The world's own (single-threaded) stepping implementation: ODE's default one is
+  // shared by every world of the process and fails an assertion when two threads step
+  // their worlds at once (the Python module's threads).
+  dThreadingImplementationID threading = nullptr;
+
   ~Impl() {
     if (contacts) dJointGroupDestroy(contacts);
     if (space) dSpaceDestroy(space);  // destroys the geoms it holds
     if (world) dWorldDestroy(world);
+    if (threading) dThreadingFreeImplementation(threading);
   }
 };
 
@@ -119,6 +131,10 @@ Physics::Physics(const Model& model, double ground_friction)
   init_ode_once();
   Impl& p = *impl_;
   p.world = dWorldCreate();
+  p.threading = dThreadingAllocateSelfThreadedImplementation();
+  if (!p.threading) throw Error("ODE could not allocate a stepping implementation");
+  dWorldSetStepThreadingImplementation(p.world, dThreadingImplementationGetFunctions(p.threading),
+                                       p.threading);
   dWorldSetGravity(p.world, 0, -model.gravity_mps2, 0);
   dWorldSetCFM(p.world, 1e-5);  // silences rare LCP failures with the body on the ground
   p.space = dSimpleSpaceCreate(nullptr);
@@ -359,7 +375,7 @@ void Physics::step(const Model& model, const std::vector<double>& torque_nm, dou
   }
 }
 
-long Physics::solver_messages() { return g_solver_messages.load(); }
+long Physics::solver_messages() { return t_solver_messages; }
 
 double Physics::hip_rate_radps(int leg) const {
   return dJointGetHingeAngleRate(impl_->legs[leg].hip);

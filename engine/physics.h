@@ -39,7 +39,7 @@ class Physics {
   double hip_rate_radps(int leg) const;
   double hip_angle_rad(int leg) const;
 
-  // Count of messages ODE has reported in this process (solver warnings).
+  // Count of messages ODE has reported on this thread (solver warnings).
   static long solver_messages();
 
   void set_ground_friction(double friction) { ground_friction_ = friction; }

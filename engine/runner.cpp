@@ -202,7 +202,10 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
       touchdowns.record(sim.last_tick(), cmd);
       unison.record(sim.last_tick());
       update_failure(model, failure_cfg, sim.config().control_dt_s, sim.state(), failure);
-      if (log && k % log_every == 0) log->write(sim.last_tick(), cmd);
+      if (k % log_every == 0) {
+        if (log) log->write(sim.last_tick(), cmd);
+        if (opt.on_log) opt.on_log(sim.last_tick(), cmd);
+      }
       if (opt.on_tick) opt.on_tick(sim);
       if ((k & 255) == 0) progress.update(sim.state().t_s, sc.duration_s);
       if (opt.stop_requested && opt.stop_requested->load(std::memory_order_relaxed)) {

@@ -21,6 +21,9 @@ struct RunOptions {
   // Called after every control tick with the simulator (read-only), e.g. to render
   // frames. An exception it throws stops the run like a script error.
   std::function<void(const Simulator&)> on_tick;
+  // Called for every tick the log keeps (the scenario's log_rate_hz), with the state
+  // and command a log.csv row is made of, whether or not files are written.
+  std::function<void(const State&, const Command&)> on_log;
   // When set and it becomes true (e.g. from a signal handler), the run stops after the
   // current tick and writes its outputs as they are, with Summary::interrupted set.
   const std::atomic<bool>* stop_requested = nullptr;

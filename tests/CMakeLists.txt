@@ -38,6 +38,7 @@ if(SCOUT_CLANG_FORMAT)
   file(GLOB _formatted_sources
     ${PROJECT_SOURCE_DIR}/engine/*.cpp ${PROJECT_SOURCE_DIR}/engine/*.h
     ${PROJECT_SOURCE_DIR}/bindings/*.cpp ${PROJECT_SOURCE_DIR}/bindings/*.h
+    ${PROJECT_SOURCE_DIR}/bindings/python/*.cpp
     ${PROJECT_SOURCE_DIR}/render/*.cpp ${PROJECT_SOURCE_DIR}/render/*.h
     ${PROJECT_SOURCE_DIR}/app/*.cpp ${PROJECT_SOURCE_DIR}/app/*.h
     ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.h)
@@ -57,4 +58,16 @@ else()
   add_test(NAME Lua.LuacheckIsClean
            COMMAND ${CMAKE_COMMAND} -E echo "luacheck not found: install lua-check (tools/install-deps.sh)")
   set_tests_properties(Lua.LuacheckIsClean PROPERTIES SKIP_REGULAR_EXPRESSION "luacheck not found")
+endif()
+
+# The Python module (tests/python), run with the python3 the module
+# was built for, importing the package from the build (build/python).
+if(SCOUTSIM_PYTHON)
+  foreach(name scoutsim)
+    add_test(NAME python.${name}
+             COMMAND ${Python_EXECUTABLE} -m unittest -v ${name}_test
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python.${name} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/python;SCOUTSIM_BIN=$<TARGET_FILE:scoutsim>;SCOUT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
 endif()

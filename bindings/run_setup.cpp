@@ -1,0 +1,69 @@
+#include "bindings/run_setup.h"
+
+#include <cstring>
+
+#include "bindings/lua_controller.h"
+#include "bindings/model_loader.h"
+#include "bindings/scenario_loader.h"
+#include "engine/error.h"
+#include "engine/model_override.h"
+
+namespace scout {
+
+namespace {
+
+bool is_model_set(const std::string& set) { return set.rfind(kModelPrefix, 0) == 0; }
+
+void apply_scenario_set(Scenario& sc, const std::string& s) {
+  const size_t eq = s.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw UsageError("--set needs NAME=VALUE (got '" + s + "')");
+  std::string error;
+  if (set_scenario_value(sc, s.substr(0, eq), parse_value(s.substr(eq + 1)), error)) return;
+  std::string known;
+  for (const std::string& n : settable_names(sc)) known += (known.empty() ? "" : ", ") + n;
+  throw UsageError("--set " + s + ": " + error + " (settable: " + known +
+                   ", and model.<field> for any model field, docs/model_reference.md)");
+}
+
+void apply_model_set(Model& model, const std::string& set) {
+  const size_t eq = set.find('=');
+  if (eq == std::string::npos) throw UsageError("--set needs NAME=VALUE (got '" + set + "')");
+  try {
+    const size_t from = std::strlen(kModelPrefix);
+    set_model_value(model, set.substr(from, eq - from), parse_value(set.substr(eq + 1)));
+  } catch (const ModelError& e) {
+    throw UsageError(std::string("--set ") + e.what());
+  }
+}
+
+}  // namespace
+
+Scenario load_scenario_with_sets(const std::string& path, const std::vector<std::string>& sets) {
+  Scenario sc = load_scenario(path);
+  for (const std::string& set : sets)
+    if (!is_model_set(set)) apply_scenario_set(sc, set);
+  return sc;
+}
+
+Model load_model_with_sets(const Scenario& scenario, const std::vector<std::string>& sets) {
+  Model model = load_model(scenario.model_path, scenario.model_path);
+  for (const std::string& set : sets)
+    if (is_model_set(set)) apply_model_set(model, set);
+  return model;
+}
+
+std::unique_ptr<Controller> make_scenario_controller(const Scenario& scenario) {
+  return make_lua_controller(scenario.controller_path, scenario.params,
+                             static_cast<long long>(scenario.seed));
+}
+
+RunSetup load_run(const std::string& path, const std::vector<std::string>& sets) {
+  RunSetup r;
+  r.scenario = load_scenario_with_sets(path, sets);
+  r.model = load_model_with_sets(r.scenario, sets);
+  r.controller = make_scenario_controller(r.scenario);
+  return r;
+}
+
+}  // namespace scout

@@ -1,0 +1,82 @@
+// The log in memory (engine/log_row.h) against the log.csv the same run writes: the
+// same header, the same number of rows, every value equal at log.csv's precision.
+#include "engine/log_row.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/test_util.h"
+
+namespace scout {
+namespace {
+
+// log.csv prints six decimals below 1e12 (engine/log_writer.cpp), 8 significant
+// digits above.
+bool equal_as_printed(double memory, double printed) {
+  if (std::isnan(memory) || std::isnan(printed)) return std::isnan(memory) && std::isnan(printed);
+  if (std::abs(memory) >= 1e12) return std::abs(memory - printed) <= 1e-7 * std::abs(memory);
+  return std::abs(memory - printed) <= 5e-7 + 1e-12 * std::abs(memory);
+}
+
+struct MemoryLog {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+};
+
+MemoryLog run_keeping_log(Scenario sc, const std::string& dir) {
+  const Model model = load_model(sc.model_path, sc.model_path);
+  auto controller =
+      make_lua_controller(sc.controller_path, sc.params, static_cast<long long>(sc.seed));
+  MemoryLog m;
+  std::vector<std::string> channels;
+  RunOptions opt;
+  opt.out_dir = dir;
+  opt.on_log = [&](const State& s, const Command& cmd) {
+    if (m.columns.empty()) {
+      channels = log_channels(cmd);
+      m.columns = log_columns(model, channels);
+    }
+    m.rows.emplace_back();
+    append_log_row(s, cmd, channels, m.rows.back());
+  };
+  const Summary summary = run_scenario(sc, model, *controller, opt);
+  EXPECT_EQ(summary.error, "");
+  return m;
+}
+
+TEST(LogRow, EqualsLogCsvAtItsPrecision) {
+  Scenario sc = load_scenario("examples/bound_closed_loop_slip.lua");
+  sc.duration_s = 0.6;  // touchdowns, stances and slip bounds, controller channels
+  const std::string dir = test::temp_dir("log_row");
+  const MemoryLog m = run_keeping_log(sc, dir);
+  const test::Csv csv = test::read_csv(dir + "/log.csv");
+  ASSERT_EQ(m.columns, csv.header);
+  ASSERT_EQ(m.rows.size(), csv.rows.size());
+  ASSERT_GT(m.rows.size(), 100u);
+  int mismatches = 0;
+  for (size_t r = 0; r < m.rows.size(); ++r) {
+    ASSERT_EQ(m.rows[r].size(), csv.header.size()) << "row " << r;
+    for (size_t c = 0; c < csv.header.size(); ++c)
+      if (!equal_as_printed(m.rows[r][c], csv.rows[r][c]) && ++mismatches < 5)
+        ADD_FAILURE() << "row " << r << " column " << csv.header[c] << ": " << m.rows[r][c]
+                      << " in memory, " << csv.rows[r][c] << " in log.csv";
+  }
+  EXPECT_EQ(mismatches, 0);
+}
+
+TEST(LogRow, ChannelsAreSortedAndAMissingOneIsNaN) {
+  Command first;
+  first.channels = {{"b", 1}, {"a", 2}};
+  const std::vector<std::string> channels = log_channels(first);
+  EXPECT_EQ(channels, (std::vector<std::string>{"a", "b"}));
+  Command later;
+  later.channels = {{"b", 3}};
+  State s;
+  std::vector<double> row;
+  append_log_row(s, later, channels, row);
+  ASSERT_GE(row.size(), 2u);
+  EXPECT_TRUE(std::isnan(row[row.size() - 2]));
+  EXPECT_EQ(row.back(), 3);
+}
+
+}  // namespace
+}  // namespace scout
