@@ -60,14 +60,16 @@ else()
   set_tests_properties(Lua.LuacheckIsClean PROPERTIES SKIP_REGULAR_EXPRESSION "luacheck not found")
 endif()
 
-# The Python module (tests/python), run with the python3 the module
+# The Python module and the Dask runner (tests/python), run with the python3 the module
 # was built for, importing the package from the build (build/python).
 if(SCOUTSIM_PYTHON)
-  foreach(name scoutsim)
+  foreach(name scoutsim dask_runner sweep)
     add_test(NAME python.${name}
              COMMAND ${Python_EXECUTABLE} -m unittest -v ${name}_test
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(python.${name} PROPERTIES ENVIRONMENT
       "PYTHONPATH=${PROJECT_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/python;SCOUTSIM_BIN=$<TARGET_FILE:scoutsim>;SCOUT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endforeach()
+  # Each starts a LocalCluster of two worker processes: one at a time, on 2 cores.
+  set_tests_properties(python.dask_runner python.sweep PROPERTIES RESOURCE_LOCK dask)
 endif()

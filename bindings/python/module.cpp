@@ -146,6 +146,7 @@ py::tuple run(const std::string& path, const std::vector<std::string>& sets,
 
 PYBIND11_MODULE(_scoutsim, m) {
   m.doc() = "scoutsim's engine; use the scoutsim package, which wraps it";
+  m.attr("binary") = SCOUTSIM_BINARY;  // the build's scoutsim, for scoutsim.sweep
   m.def("run", &scout::run, py::arg("scenario"), py::arg("sets"), py::arg("out_dir"),
         py::arg("check_signals"),
         "Runs a scenario; returns (error kind, message, summary.json text or None, "

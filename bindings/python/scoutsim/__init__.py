@@ -14,9 +14,10 @@ import re
 import threading
 
 from . import _scoutsim
+from .sweep import sweep
 
 __all__ = [
-    "run", "Result", "Error", "UsageError", "ScenarioError", "ModelError",
+    "run", "sweep", "Result", "Error", "UsageError", "ScenarioError", "ModelError",
     "ControllerError", "DivergenceError", "OutputError",
 ]
 

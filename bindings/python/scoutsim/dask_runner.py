@@ -1,0 +1,194 @@
+#!/usr/bin/python3
+"""Runs a batch of scoutsim runs on a Dask cluster: the Dask side of `scoutsim sweep
+--dask ADDR` (app/ writes the batch and starts this script; README.md, "Dask").
+
+    dask_runner.py --scheduler tcp://HOST:8786 --batch DIR/dask_batch.json
+
+The batch: {"scoutsim": BINARY, "cwd": DIR, "runs": [{"id", "dir", "args"}, ...]}, all
+paths absolute. Each run is one task; on a worker it runs BINARY with the run's args in
+cwd (the same paths must exist there: a shared filesystem), its --out replaced by a
+fresh temporary folder, and returns the files the run wrote, its exit code and stderr.
+Here they are written into the run's dir, then dir/sweep_run.json
+({"exit_code": N, "stderr": "..."}) last, atomically: its presence means "finished".
+Prints "done ID EXIT_CODE" per run. Exit codes: 0 every run attempted (failed runs
+included), 2 bad batch or unreachable scheduler (nothing run), 130 SIGINT/SIGTERM
+(pending runs cancelled).
+
+Only the standard library and distributed are used: the script runs from the source
+tree without the scoutsim package, and its task function travels to the workers by
+value (cloudpickle), so the workers need no scoutsim Python code either.
+"""
+
+import argparse
+import json
+import logging
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+CONNECT_TIMEOUT_S = 5
+
+
+class Interrupted(Exception):
+    pass
+
+
+def fail(message, code=2):
+    print(f"scoutsim: {message}", file=sys.stderr, flush=True)
+    sys.exit(code)
+
+
+def read_batch(path):
+    """The batch file, checked: a message naming the file and field when it is wrong."""
+    try:
+        with open(path) as f:
+            batch = json.load(f)
+    except (OSError, ValueError) as e:
+        fail(f"dask batch {path}: {e}")
+    for key, kind in (("scoutsim", str), ("cwd", str), ("runs", list)):
+        if not isinstance(batch.get(key), kind):
+            fail(f"dask batch {path}: '{key}' missing or not a {kind.__name__}")
+    for i, run in enumerate(batch["runs"]):
+        for key, kind in (("id", str), ("dir", str), ("args", list)):
+            if not isinstance(run.get(key) if isinstance(run, dict) else None, kind):
+                fail(f"dask batch {path}: runs[{i}].{key} missing or not a {kind.__name__}")
+        if "--out" not in run["args"][:-1]:
+            fail(f"dask batch {path}: runs[{i}].args has no --out VALUE")
+    return batch
+
+
+def cancelled(event_name):
+    """Whether the client has asked the batch's runs to stop (a Dask Event)."""
+    import distributed
+    try:
+        return distributed.Event(event_name).is_set()
+    except Exception:  # the scheduler gone: nobody waits for the result any more
+        return True
+
+
+def run_on_worker(binary, cwd, args, cancel_event=None):
+    """One run, on a worker: its files (path relative to its --out -> bytes), exit code
+    (128 + N when ended by signal N) and stderr. Ends the run when `cancel_event` is
+    set: Dask does not stop a task that has started."""
+    with tempfile.TemporaryDirectory(prefix="scoutsim_dask_") as tmp:
+        out = os.path.join(tmp, "run")
+        args = list(args)
+        args[args.index("--out") + 1] = out
+        with open(os.path.join(tmp, "stderr"), "w+b") as err:
+            try:
+                p = subprocess.Popen([binary] + args, cwd=cwd, stdin=subprocess.DEVNULL,
+                                     stdout=subprocess.DEVNULL, stderr=err)
+            except OSError as e:  # no such binary or cwd on this worker
+                return {"exit_code": 127, "files": {},
+                        "stderr": f"scoutsim: dask worker cannot run {binary} in {cwd}: {e}\n"}
+            while True:
+                try:
+                    p.wait(timeout=0.5)
+                    break
+                except subprocess.TimeoutExpired:
+                    if cancel_event and cancelled(cancel_event):
+                        p.terminate()
+                        p.wait()
+                        return {"exit_code": 130, "files": {}, "stderr": "cancelled\n"}
+            err.seek(0)
+            stderr = err.read().decode("utf-8", errors="replace")
+        files = {}
+        for root, _, names in os.walk(out):
+            for name in names:
+                full = os.path.join(root, name)
+                with open(full, "rb") as f:
+                    files[os.path.relpath(full, out)] = f.read()
+        code = p.returncode if p.returncode >= 0 else 128 - p.returncode
+        return {"exit_code": code, "files": files, "stderr": stderr}
+
+
+def write_atomically(path, data):
+    tmp = f"{path}.tmp{os.getpid()}"
+    with open(tmp, "wb") as f:
+        f.write(data)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def store(run, result):
+    """The run's files into its dir, then sweep_run.json last."""
+    os.makedirs(run["dir"], exist_ok=True)
+    for rel, data in sorted(result["files"].items()):
+        target = os.path.join(run["dir"], rel)
+        os.makedirs(os.path.dirname(target), exist_ok=True)
+        write_atomically(target, data)
+    record = {"exit_code": result["exit_code"], "stderr": result["stderr"]}
+    write_atomically(os.path.join(run["dir"], "sweep_run.json"),
+                     (json.dumps(record, indent=2) + "\n").encode())
+
+
+def connect(address):
+    import dask
+    import distributed
+    # One line on failure, not the library's retries and tracebacks.
+    logging.getLogger("distributed").setLevel(logging.CRITICAL)
+    with dask.config.set({"distributed.comm.timeouts.connect": f"{CONNECT_TIMEOUT_S}s"}):
+        try:
+            return distributed.Client(address, timeout=CONNECT_TIMEOUT_S)
+        except Exception as e:  # OSError, TimeoutError, ValueError for a bad address
+            why = str(e).splitlines()[0] if str(e) else type(e).__name__
+            fail(f"cannot reach the Dask scheduler at {address}: {why}")
+
+
+def on_signal(signum, frame):
+    raise Interrupted()
+
+
+def run_batch(client, batch):
+    import distributed
+    token = f"{os.getpid()}-{time.time_ns()}"
+    stop = distributed.Event(f"scoutsim-stop-{token}", client=client)
+    by_key = {}
+    futures = []
+    for run in batch["runs"]:
+        f = client.submit(run_on_worker, batch["scoutsim"], batch["cwd"], run["args"],
+                          stop.name, key=f"scoutsim-run-{run['id']}-{token}", pure=False)
+        by_key[f.key] = run
+        futures.append(f)
+    try:
+        for future in distributed.as_completed(futures):
+            run = by_key[future.key]
+            try:
+                result = future.result()
+            except Exception as e:  # the task itself failed (a worker lost, ...)
+                result = {"exit_code": 1, "files": {},
+                          "stderr": f"scoutsim: the Dask task of run {run['id']} failed: {e}\n"}
+            store(run, result)
+            print(f"done {run['id']} {result['exit_code']}", flush=True)
+    except Interrupted:
+        stop.set()  # the runs under way end within half a second
+        client.cancel(futures)
+        raise
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description="Runs a scoutsim sweep's batch on a Dask cluster.")
+    ap.add_argument("--scheduler", required=True, help="the scheduler, e.g. tcp://HOST:8786")
+    ap.add_argument("--batch", required=True, help="DIR/dask_batch.json")
+    a = ap.parse_args(argv)
+    batch = read_batch(a.batch)
+    signal.signal(signal.SIGINT, on_signal)
+    signal.signal(signal.SIGTERM, on_signal)
+    try:
+        client = connect(a.scheduler)
+        try:
+            run_batch(client, batch)
+        finally:
+            client.close()
+    except Interrupted:
+        print("scoutsim: interrupted: pending Dask runs cancelled", file=sys.stderr, flush=True)
+        return 130
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

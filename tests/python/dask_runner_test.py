@@ -1,0 +1,169 @@
+"""bindings/python/scoutsim/dask_runner.py, the Dask side of `scoutsim sweep --dask`, on
+a LocalCluster of 2 worker processes: a batch of short runs (one with a bad --set) ends
+as the same files the binary writes directly, plus sweep_run.json; an unreachable
+scheduler or a bad batch is one line and exit 2; SIGINT cancels and exits 130."""
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+import distributed
+
+BIN = os.environ["SCOUTSIM_BIN"]
+SOURCE = os.path.abspath(os.environ.get("SCOUT_SOURCE_DIR", "."))
+RUNNER = os.path.join(SOURCE, "bindings/python/scoutsim/dask_runner.py")
+TIMING = {"wall_time_s", "real_time_factor", "controller_time_fraction"}  # differ run to run
+PLACEHOLDER = "<replaced by the runner>"
+
+
+def run_args(scenario, *sets):
+    args = ["run", scenario, "--quiet", "--out", PLACEHOLDER, "--duration", "1"]
+    for s in sets:
+        args += ["--set", s]
+    return args
+
+
+def write_batch(dir, runs, scenario="examples/bound_open_loop.lua"):
+    batch = {"scoutsim": BIN, "cwd": SOURCE, "runs": [
+        {"id": f"{i:04d}", "dir": os.path.join(dir, "runs", f"{i:04d}"), "args": args}
+        for i, args in enumerate(runs)]}
+    path = os.path.join(dir, "dask_batch.json")
+    with open(path, "w") as f:
+        json.dump(batch, f)
+    return path, batch
+
+
+def runner(scheduler, batch_path, **kw):
+    return subprocess.Popen([sys.executable, RUNNER, "--scheduler", scheduler,
+                             "--batch", batch_path], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, **kw)
+
+
+def files_of(dir):
+    out = {}
+    for root, _, names in os.walk(dir):
+        for n in names:
+            full = os.path.join(root, n)
+            with open(full, "rb") as f:
+                out[os.path.relpath(full, dir)] = f.read()
+    return out
+
+
+def comparable(name, data):
+    if name == "summary.json":
+        return {k: v for k, v in json.loads(data).items() if k not in TIMING}
+    return data
+
+
+class DaskRunnerTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        t0 = time.monotonic()
+        cls.cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1,
+                                               processes=True, dashboard_address=None)
+        cls.start_s = time.monotonic() - t0
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.cluster.close()
+
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp(prefix="scoutsim_dask_test_")
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def test_a_batch_gives_the_files_of_direct_runs(self):
+        runs = [run_args("examples/bound_open_loop.lua", f"stance_torque_back_nm={t}")
+                for t in (-35, -30, -25)]
+        runs.append(run_args("examples/bound_open_loop.lua", "no_such_param=1"))
+        path, batch = write_batch(self.tmp, runs)
+        t0 = time.monotonic()
+        p = runner(self.cluster.scheduler_address, path)
+        out, err = p.communicate(timeout=120)
+        wall_s = time.monotonic() - t0
+        self.assertEqual(p.returncode, 0, err)
+        done = sorted(line.split() for line in out.splitlines())
+        self.assertEqual(done, [["done", "0000", "0"], ["done", "0001", "0"],
+                                ["done", "0002", "0"], ["done", "0003", "2"]])
+        for run in batch["runs"]:
+            direct = os.path.join(self.tmp, "direct", run["id"])
+            args = [direct if a == PLACEHOLDER else a for a in run["args"]]
+            d = subprocess.run([BIN] + args, cwd=SOURCE, capture_output=True, text=True)
+            got = files_of(run["dir"])
+            record = json.loads(got.pop("sweep_run.json"))
+            self.assertEqual(record, {"exit_code": d.returncode, "stderr": d.stderr})
+            want = files_of(direct) if os.path.isdir(direct) else {}
+            self.assertEqual(sorted(got), sorted(want), run["id"])
+            for name in want:
+                self.assertEqual(comparable(name, got[name]), comparable(name, want[name]),
+                                 f"{run['id']}/{name}")
+        self.assertIn("log.csv", files_of(batch["runs"][0]["dir"]))
+        self.assertIn("no_such_param", json.loads(
+            files_of(batch["runs"][3]["dir"])["sweep_run.json"])["stderr"])
+        print(f"\nLocalCluster (2 worker processes) started in {self.start_s:.1f} s; "
+              f"the runner did {len(runs)} runs of 1 s in {wall_s:.1f} s wall",
+              file=sys.stderr)
+
+    def test_an_unreachable_scheduler_is_one_line_and_exit_2(self):
+        path, batch = write_batch(self.tmp, [run_args("examples/bound_open_loop.lua")])
+        t0 = time.monotonic()
+        p = runner("tcp://127.0.0.1:1", path)
+        out, err = p.communicate(timeout=60)
+        self.assertLess(time.monotonic() - t0, 15)
+        self.assertEqual(p.returncode, 2)
+        self.assertEqual(out, "")
+        lines = err.splitlines()
+        self.assertEqual(len(lines), 1, err)
+        self.assertTrue(lines[0].startswith(
+            "scoutsim: cannot reach the Dask scheduler at tcp://127.0.0.1:1: "), err)
+        self.assertFalse(os.path.exists(batch["runs"][0]["dir"]))
+
+    def test_a_bad_batch_is_one_line_and_exit_2(self):
+        path = os.path.join(self.tmp, "dask_batch.json")
+        with open(path, "w") as f:
+            json.dump({"scoutsim": BIN, "cwd": SOURCE, "runs": [{"id": "0000"}]}, f)
+        p = runner(self.cluster.scheduler_address, path)
+        _, err = p.communicate(timeout=60)
+        self.assertEqual(p.returncode, 2)
+        self.assertEqual(err.strip(), f"scoutsim: dask batch {path}: runs[0].dir missing or "
+                                      "not a str")
+
+    def test_sigint_cancels_the_runs_and_exits_130(self):
+        # A copy of the scenario under self.tmp, so that its runs can be found by path.
+        scenario = os.path.join(self.tmp, "long.lua")
+        with open(scenario, "w") as f:
+            f.write(f'local s = base("{SOURCE}/examples/bound_open_loop.lua")\n'
+                    's.duration_s = 100000\nreturn s\n')
+        runs = [["run", scenario, "--quiet", "--out", PLACEHOLDER] for _ in range(4)]
+        path, batch = write_batch(self.tmp, runs)
+        p = runner(self.cluster.scheduler_address, path)
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline and self.running(scenario) < 2:
+            time.sleep(0.1)
+        self.assertEqual(self.running(scenario), 2)  # one per worker
+        p.send_signal(signal.SIGINT)
+        _, err = p.communicate(timeout=30)
+        self.assertEqual(p.returncode, 130, err)
+        deadline = time.monotonic() + 10
+        while time.monotonic() < deadline and self.running(scenario):
+            time.sleep(0.1)
+        self.assertEqual(self.running(scenario), 0)
+        for run in batch["runs"]:
+            self.assertFalse(os.path.exists(os.path.join(run["dir"], "sweep_run.json")))
+
+    @staticmethod
+    def running(scenario):
+        p = subprocess.run(["pgrep", "-f", f"{BIN} run {scenario}"], capture_output=True,
+                           text=True)
+        return len(p.stdout.split())
+
+
+if __name__ == "__main__":
+    unittest.main()
