@@ -189,27 +189,46 @@ class ErrorTest(unittest.TestCase):
 
 
 class ThreadTest(unittest.TestCase):
-    def test_two_threads_give_the_logs_of_two_runs_in_turn(self):
-        # Long enough for the threads to step their worlds at the same time for
-        # seconds: ODE's shared default stepping code aborted such runs within 20 s.
-        sets = [{"stance_torque_back_nm": -35}, {"stance_torque_back_nm": -28}]
-        alone = [scoutsim.run(BOUND, set=s, duration=8) for s in sets]
-        together = [None, None]
+    def test_runs_in_threads_give_the_logs_of_the_runs_in_turn(self):
+        # Threads, runs and rounds enough for the threads to step their worlds at the
+        # same time: with ODE's shared default stepping code, this aborted the process
+        # (an assertion in threading_fake_sync.h) in most tries.
+        sets = [{"stance_torque_back_nm": t} for t in (-35, -28, -32, -25)]
+        alone = [scoutsim.run(BOUND, set=s, duration=10) for s in sets]
+        for _ in range(2):
+            together = [None] * len(sets)
 
-        def work(i):
-            together[i] = scoutsim.run(BOUND, set=sets[i], duration=8)
+            def work(i):
+                together[i] = scoutsim.run(BOUND, set=sets[i], duration=10)
 
-        threads = [threading.Thread(target=work, args=(i,)) for i in range(2)]
-        for t in threads:
-            t.start()
-        for t in threads:
-            t.join()
-        for a, b in zip(alone, together):
-            self.assertEqual(list(a.log), list(b.log))
-            for name in a.log:
-                self.assertEqual(a.log[name].tobytes(), b.log[name].tobytes(), name)
-            self.assertEqual(without_timing(a.summary), without_timing(b.summary))
+            threads = [threading.Thread(target=work, args=(i,)) for i in range(len(sets))]
+            for t in threads:
+                t.start()
+            for t in threads:
+                t.join()
+            for a, b in zip(alone, together):
+                self.assertEqual(list(a.log), list(b.log))
+                for name in a.log:
+                    self.assertEqual(a.log[name].tobytes(), b.log[name].tobytes(), name)
+                self.assertEqual(without_timing(a.summary), without_timing(b.summary))
         self.assertNotEqual(alone[0].log["x"].tobytes(), alone[1].log["x"].tobytes())
+
+    def test_the_gil_is_free_while_a_thread_simulates(self):
+        started = threading.Event()
+
+        def work():
+            started.set()
+            scoutsim.run(BOUND, duration=20)
+
+        t = threading.Thread(target=work)
+        t.start()
+        started.wait()
+        time.sleep(0.05)
+        # Holding the GIL for the run, the thread would keep this line from running
+        # until the run had ended.
+        alive_while_simulating = t.is_alive()
+        t.join()
+        self.assertTrue(alive_while_simulating)
 
 
 class InterruptTest(unittest.TestCase):
