@@ -78,6 +78,11 @@ target_link_libraries(scoutsim PRIVATE scoutsim_bindings scoutsim_render)
 
 # ---- Python module: bindings/python (pybind11, Debian's python3) ------------------
 option(SCOUTSIM_PYTHON "Build the Python module" ON)
+if(SCOUTSIM_PYTHON AND CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  # An instrumented extension cannot be loaded into an uninstrumented python3.
+  message(STATUS "Python module not built: sanitizer flags in CMAKE_CXX_FLAGS")
+  set(SCOUTSIM_PYTHON OFF)
+endif()
 if(SCOUTSIM_PYTHON)
   if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
     set(Python_EXECUTABLE /usr/bin/python3)  # the python3 that sees Debian's numpy
