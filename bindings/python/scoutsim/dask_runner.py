@@ -127,8 +127,12 @@ def store(run, result):
 
 
 def connect(address):
-    import dask
-    import distributed
+    try:
+        import dask
+        import distributed
+    except ImportError as e:
+        fail(f"cannot reach the Dask scheduler at {address}: {sys.executable} has no "
+             f"Dask ({e}; Debian: python3-distributed)")
     # One line on failure, not the library's retries and tracebacks.
     logging.getLogger("distributed").setLevel(logging.CRITICAL)
     with dask.config.set({"distributed.comm.timeouts.connect": f"{CONNECT_TIMEOUT_S}s"}):
