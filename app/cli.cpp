@@ -15,11 +15,11 @@
 #include <iostream>
 
 #include "app/reference.h"
-#include "app/scenario_setup.h"
 #include "app/sweep_command.h"
 #include "app/tune_command.h"
 #include "app/usage.h"
 #include "app/view_command.h"
+#include "bindings/run_setup.h"
 #include "bindings/scenario_loader.h"
 #include "engine/bare_physics.h"
 #include "engine/error.h"
@@ -123,7 +123,12 @@ std::string default_out_dir(const std::string& scenario) {
   return "out/" + std::filesystem::path(scenario).stem().string();
 }
 
-Loaded load(const Options& o) { return load_setup(o.command, o.scenario, o.sets); }
+using Loaded = RunSetup;
+
+Loaded load(const Options& o) {
+  if (o.scenario.empty()) throw UsageError(o.command + " needs a SCENARIO file");
+  return load_run(o.scenario, o.sets);
+}
 
 // ---- frames ----------------------------------------------------------------------
 

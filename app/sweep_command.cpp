@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <iostream>
 
-#include "app/scenario_setup.h"
 #include "app/sweep_runs.h"
 #include "app/usage.h"
+#include "bindings/run_setup.h"
 #include "engine/json.h"
 #include "engine/output_dir.h"
 #include "engine/sweep_plan.h"

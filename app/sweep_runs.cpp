@@ -13,7 +13,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "app/scenario_setup.h"
+#include "bindings/run_setup.h"
 #include "engine/json.h"
 
 #ifndef SCOUTSIM_PYTHON_DIR
@@ -143,7 +143,8 @@ bool execute_on_dask(const std::vector<PoolJob>& jobs, ExecOptions& o, ProgressP
 void check_varied_values(const std::string& scenario, const std::vector<std::string>& sets,
                          const std::vector<std::string>& names,
                          const std::vector<std::vector<std::string>>& values) {
-  const Loaded base = load_setup("sweep", scenario, sets);
+  if (scenario.empty()) throw UsageError("sweep needs a SCENARIO file");
+  const RunSetup base = load_run(scenario, sets);
   for (const std::vector<std::string>& run : values) {
     std::vector<std::string> varied, scenario_sets, model_sets;
     for (size_t k = 0; k < names.size(); ++k) varied.push_back(names[k] + "=" + run[k]);

@@ -10,9 +10,9 @@
 #include <nlohmann/json.hpp>
 #include <nlopt.hpp>
 
-#include "app/scenario_setup.h"
 #include "app/sweep_runs.h"
 #include "app/usage.h"
+#include "bindings/run_setup.h"
 #include "engine/output_dir.h"
 #include "engine/sweep_plan.h"
 #include "engine/tune_objective.h"
@@ -321,7 +321,8 @@ int tune(const TuneOptions& o) {
   } catch (const Error& e) {
     throw UsageError(e.what());
   }
-  const Loaded base = load_setup("tune", o.scenario, o.sets, false);
+  if (o.scenario.empty()) throw UsageError("tune needs a SCENARIO file");
+  const RunSetup base = load_run(o.scenario, o.sets, false);
   try {
     check_objective(objective, summary_fields(base.model));
   } catch (const Error& e) {

@@ -12,8 +12,6 @@ namespace scout {
 
 namespace {
 
-constexpr double kDeg = 180.0 / M_PI;
-
 const char* const kLegColumns[] = {"hip_deg",      "hip_rate_dps", "leg_deg",      "len_m",
                                    "len_rate_mps", "spring_n",     "phase",        "stance",
                                    "cmd_nm",       "slip_nm",      "torque_nm",    "slip_lo_nm",
@@ -184,66 +182,9 @@ void LogWriter::drain() {
 void LogWriter::write(const State& s, const Command& cmd) {
   if (!header_done_) header(cmd);
   char* const row = pending_.get() + pending_bytes_;  // room for a row: see header()
-  char* p = row;
-  const BodyState& b = s.body;
-  p = put(p, s.t_s);
-  p = put(p, b.pos_m.x());
-  p = put(p, -b.pos_m.z());
-  p = put(p, b.pos_m.y());
-  p = put(p, b.vel_mps.x());
-  p = put(p, b.vel_mps.y());
-  p = put(p, b.forward_speed_mps);
-  p = put(p, b.pitch_rad * kDeg);
-  p = put(p, b.pitch_rate_radps * kDeg);
-  p = put(p, b.roll_rad * kDeg);
-  p = put(p, b.yaw_rad * kDeg);
-  p = put_int(p, s.body_contact);
-  if (columns_.detectors) {
-    p = put(p, b.geo_speed_mps);
-    p = put(p, b.geo_accel_mps2);
-    p = put(p, b.newton_accel_mps2);
-  }
-  if (columns_.sensed) {
-    p = put(p, b.sensed_pitch_rad * kDeg);
-    p = put(p, b.sensed_height_m);
-    p = put(p, b.sensed_speed_mps);
-  }
-  for (const LegState& l : s.legs) {
-    p = put(p, l.hip_angle_rad * kDeg);
-    p = put(p, l.hip_rate_radps * kDeg);
-    p = put(p, l.leg_angle_rad * kDeg);
-    p = put(p, l.length_m);
-    p = put(p, l.length_rate_mps);
-    p = put(p, l.spring_force_n);
-    p = put_int(p, static_cast<int>(l.sensor.phase));
-    p = put_int(p, in_stance(l.sensor.phase));
-    p = put(p, l.command_nm);
-    p = put(p, l.after_slip_nm);
-    p = put(p, l.applied_nm);
-    p = put(p, std::isfinite(l.slip_bounds.lo_nm) ? l.slip_bounds.lo_nm : -1e9);
-    p = put(p, std::isfinite(l.slip_bounds.hi_nm) ? l.slip_bounds.hi_nm : 1e9);
-    p = put(p, l.motor_bounds.lo_nm);
-    p = put(p, l.motor_bounds.hi_nm);
-    p = put_int(p, l.slip_clipped);
-    p = put_int(p, l.motor_clipped);
-    p = put_int(p, l.toe_contact);
-    p = put(p, l.toe_slip_mps);
-    p = put_int(p, l.true_slip);
-    if (columns_.detectors) {
-      p = put(p, l.hip_accel_radps2);
-      p = put(p, l.geo_speed_mps);
-      p = put(p, l.geo_accel_mps2);
-      p = put_int(p, l.detect.by_hip_rate);
-      p = put_int(p, l.detect.by_acceleration);
-      p = put_int(p, l.detect.recovering);
-      p = put(p, l.recovery_bounds.lo_nm);
-      p = put(p, l.recovery_bounds.hi_nm);
-    }
-    if (columns_.sensed) {
-      p = put(p, l.sensed_hip_rad * kDeg);
-      p = put(p, l.sensed_length_m);
-    }
-  }
+  TextSink text{row};
+  visit_log_row(s, columns_, text);
+  char* p = text.p;
   for (size_t c = 0; c < channels_.size(); ++c) p = put(p, channel_value(cmd, c));
   note_dropped(cmd);
   p[-1] = '\n';

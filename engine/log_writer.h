@@ -3,6 +3,7 @@
 // plots them). Per leg `<leg>_...`; controller channels `ctl_<name>`.
 #pragma once
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -21,6 +22,74 @@ struct LogColumns {
   bool detectors = true;  // the slip detectors' internals (docs/sensors.md)
   bool sensed = true;     // what the modelled sensors read
 };
+
+// Visits a row's values in log.csv's column order (LogWriter::state_columns):
+// sink.number(double) for a measured value, sink.whole(long) for a phase, a count or
+// a flag. The one place that knows what each column holds: log.csv and the rows a
+// caller keeps in memory (engine/log_row.h) both come from it.
+template <class Sink>
+void visit_log_row(const State& s, LogColumns columns, Sink& sink) {
+  constexpr double kDeg = 180.0 / M_PI;
+  const BodyState& b = s.body;
+  sink.number(s.t_s);
+  sink.number(b.pos_m.x());
+  sink.number(-b.pos_m.z());
+  sink.number(b.pos_m.y());
+  sink.number(b.vel_mps.x());
+  sink.number(b.vel_mps.y());
+  sink.number(b.forward_speed_mps);
+  sink.number(b.pitch_rad * kDeg);
+  sink.number(b.pitch_rate_radps * kDeg);
+  sink.number(b.roll_rad * kDeg);
+  sink.number(b.yaw_rad * kDeg);
+  sink.whole(s.body_contact);
+  if (columns.detectors) {
+    sink.number(b.geo_speed_mps);
+    sink.number(b.geo_accel_mps2);
+    sink.number(b.newton_accel_mps2);
+  }
+  if (columns.sensed) {
+    sink.number(b.sensed_pitch_rad * kDeg);
+    sink.number(b.sensed_height_m);
+    sink.number(b.sensed_speed_mps);
+  }
+  for (const LegState& l : s.legs) {
+    sink.number(l.hip_angle_rad * kDeg);
+    sink.number(l.hip_rate_radps * kDeg);
+    sink.number(l.leg_angle_rad * kDeg);
+    sink.number(l.length_m);
+    sink.number(l.length_rate_mps);
+    sink.number(l.spring_force_n);
+    sink.whole(static_cast<int>(l.sensor.phase));
+    sink.whole(in_stance(l.sensor.phase));
+    sink.number(l.command_nm);
+    sink.number(l.after_slip_nm);
+    sink.number(l.applied_nm);
+    sink.number(std::isfinite(l.slip_bounds.lo_nm) ? l.slip_bounds.lo_nm : -1e9);
+    sink.number(std::isfinite(l.slip_bounds.hi_nm) ? l.slip_bounds.hi_nm : 1e9);
+    sink.number(l.motor_bounds.lo_nm);
+    sink.number(l.motor_bounds.hi_nm);
+    sink.whole(l.slip_clipped);
+    sink.whole(l.motor_clipped);
+    sink.whole(l.toe_contact);
+    sink.number(l.toe_slip_mps);
+    sink.whole(l.true_slip);
+    if (columns.detectors) {
+      sink.number(l.hip_accel_radps2);
+      sink.number(l.geo_speed_mps);
+      sink.number(l.geo_accel_mps2);
+      sink.whole(l.detect.by_hip_rate);
+      sink.whole(l.detect.by_acceleration);
+      sink.whole(l.detect.recovering);
+      sink.number(l.recovery_bounds.lo_nm);
+      sink.number(l.recovery_bounds.hi_nm);
+    }
+    if (columns.sensed) {
+      sink.number(l.sensed_hip_rad * kDeg);
+      sink.number(l.sensed_length_m);
+    }
+  }
+}
 
 class LogWriter {
  public:
@@ -47,6 +116,11 @@ class LogWriter {
   static constexpr size_t kMaxValueChars = 32;  // one formatted value and its comma
 
  private:
+  struct TextSink {  // formats into the row buffer
+    char* p;
+    void number(double v) { p = put(p, v); }
+    void whole(long v) { p = put_int(p, v); }
+  };
   static constexpr size_t kDrainBytes = 1 << 16;  // rows are written in chunks this size
   static constexpr size_t kNotFound = static_cast<size_t>(-1);
 

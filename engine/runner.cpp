@@ -151,9 +151,9 @@ FailureConfig failure_config(const Scenario& sc, const Model& model) {
   return f;
 }
 
-// The standard column set leaves out a group whose feature is off at the start and
-// never switched on by an event.
-LogColumns log_columns(const Scenario& sc) {
+}  // namespace
+
+LogColumns log_columns_for(const Scenario& sc) {
   const NativeConfig& n = sc.sim.native;
   LogColumns c;
   // Recovery acts only on a detection, so the detector method alone decides.
@@ -165,8 +165,6 @@ LogColumns log_columns(const Scenario& sc) {
   }
   return c;
 }
-
-}  // namespace
 
 Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_controller,
                      const RunOptions& opt) {
@@ -194,7 +192,7 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
   std::unique_ptr<LogWriter> log;
   if (opt.write_files) {
     out = std::make_unique<OutputDir>(opt.out_dir);
-    log = std::make_unique<LogWriter>(out->partial("log.csv"), model, log_columns(sc));
+    log = std::make_unique<LogWriter>(out->partial("log.csv"), model, log_columns_for(sc));
     write_text_file(out->partial("model.json"), model_json(model));  // for the replay page
   }
   const long total_ticks = std::lround(sc.duration_s / sim.config().control_dt_s);
@@ -217,7 +215,10 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
       touchdowns.record(sim.last_tick(), cmd);
       unison.record(sim.last_tick());
       update_failure(model, failure_cfg, sim.config().control_dt_s, sim.state(), failure);
-      if (log && k % log_every == 0) log->write(sim.last_tick(), cmd);
+      if (k % log_every == 0) {
+        if (log) log->write(sim.last_tick(), cmd);
+        if (opt.on_log) opt.on_log(sim.last_tick(), cmd);
+      }
       if (opt.on_tick) opt.on_tick(sim);
       if ((k & 255) == 0) progress.update(sim.state().t_s, sc.duration_s);
       if (opt.stop_requested && opt.stop_requested->load(std::memory_order_relaxed)) {

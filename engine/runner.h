@@ -7,6 +7,7 @@
 #include <string>
 
 #include "engine/controller.h"
+#include "engine/log_writer.h"
 #include "engine/model.h"
 #include "engine/scenario.h"
 #include "engine/simulator.h"
@@ -21,10 +22,18 @@ struct RunOptions {
   // Called after every control tick with the simulator (read-only), e.g. to render
   // frames. An exception it throws stops the run like a script error.
   std::function<void(const Simulator&)> on_tick;
+  // Called for every tick the log keeps (the scenario's log_rate_hz), with the state
+  // and command a log.csv row is made of, whether or not files are written.
+  std::function<void(const State&, const Command&)> on_log;
   // When set and it becomes true (e.g. from a signal handler), the run stops after the
   // current tick and writes its outputs as they are, with Summary::interrupted set.
   const std::atomic<bool>* stop_requested = nullptr;
 };
+
+// The column groups log.csv has for this scenario (engine/log_writer.h): the standard
+// set leaves out a group whose feature is off at the start and never switched on by an
+// event; the scenario's log_all keeps every group.
+LogColumns log_columns_for(const Scenario& scenario);
 
 // The simulator for a scenario, the robot placed in its initial pose. Throws
 // ModelError naming the scenario file when the pose or a setting does not fit.
