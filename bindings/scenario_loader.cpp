@@ -8,6 +8,7 @@
 #include "bindings/lua_state.h"
 #include "bindings/lua_table.h"
 #include "engine/error.h"
+#include "engine/reference_text.h"
 #include "engine/scenario_fields.h"
 
 namespace fs = std::filesystem;
@@ -71,6 +72,19 @@ void reject_undocumented(const lua::Table& t, const std::string& section) {
   t.reject_unknown();
 }
 
+// A `{ <leg or pair> = value }` table of the start, each value from lo to hi.
+void read_per_leg(lua::Table& t, const char* name, double lo, double hi, const char* unit,
+                  std::map<std::string, double>& out) {
+  if (!t.has(name)) return;
+  lua::Table legs = t.table(name);
+  for (const std::string& leg : legs.keys()) {
+    out[leg] = legs.number(leg);
+    if (!(out[leg] >= lo && out[leg] <= hi))
+      legs.fail(
+          leg, "must be from " + reference_number(lo) + " to " + reference_number(hi) + " " + unit);
+  }
+}
+
 void read_initial(lua::Table t, Scenario& s) {
   InitialPose& p = s.sim.initial;
   p.x_m = t.number_or("x_m", 0.0);
@@ -81,23 +95,19 @@ void read_initial(lua::Table t, Scenario& s) {
       t.fail("height_m", "must be > 0 and at most 100 (m, the body centre above the ground)");
   }
   // A start far outside these (a hip at 1e308 deg) is no pose at all: ODE aborts on it.
-  for (const char* name : {"pitch_deg", "vx_mps"}) {
+  for (const char* name : {"pitch_deg", "vx_mps", "vy_mps", "pitch_rate_degps"}) {
     std::string error;
     if (t.has(name) &&
         !set_scenario_value(s, std::string("initial.") + name, t.number(name), error))
       t.fail(name, field_message(error));
   }
-  p.vy_mps = t.number_or("vy_mps", 0.0);
-  if (!(std::abs(p.vy_mps) <= 100)) t.fail("vy_mps", "must be from -100 to 100 (m/s)");
   if (!(std::abs(p.x_m) <= 1e6)) t.fail("x_m", "must be from -1e6 to 1e6 (m)");
-  if (t.has("hip_deg")) {
-    lua::Table hips = t.table("hip_deg");
-    for (const std::string& leg : hips.keys()) {
-      s.initial_hip_deg[leg] = hips.number(leg);
-      if (!(std::abs(s.initial_hip_deg[leg]) <= 180))
-        hips.fail(leg, "must be from -180 to 180 (deg)");
-    }
-  }
+  read_per_leg(t, "hip_deg", -180, 180, "(deg)", s.initial_hip_deg);
+  read_per_leg(t, "hip_rate_degps", -36000, 36000, "(deg/s)", s.initial_hip_rate_degps);
+  read_per_leg(t, "length_rate_mps", -100, 100, "(m/s)", s.initial_length_rate_mps);
+  // The leg's travel bounds it too, once the model is known (engine/physics.cpp).
+  read_per_leg(t, "compression_m", 0, 1, "(m, and within the leg's travel)",
+               s.initial_compression_m);
   reject_undocumented(t, "initial");
 }
 

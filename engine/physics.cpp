@@ -19,6 +19,7 @@ namespace {
 
 constexpr int kMaxBodyContacts = 4;
 constexpr double kMaxStartPenetration_m = 0.002;  // m, a toe may start this far in the ground
+constexpr double kMaxStopStretch_m = 0.01;        // m, a leg may be placed this far past a stop
 
 // ODE reports solver hiccups ("LCP internal error") through a process-wide hook;
 // they are counted, not printed, and a run's summary mentions them.
@@ -180,56 +181,145 @@ Physics::~Physics() = default;
 
 namespace {
 
-// m, height of the lowest toe's bottom relative to the body centre, legs at full
-// extension in the initial pose.
+double leg_value(const std::vector<double>& values, size_t leg) {
+  return leg < values.size() ? values[leg] : 0.0;
+}
+
+// m, height of the lowest toe's bottom relative to the body centre, each leg at its
+// initial compression in the initial pose.
 double lowest_toe_m(const Model& model, const InitialPose& pose, const Eigen::Matrix3d& body_rot) {
   double lowest = 1e9;
   for (size_t i = 0; i < model.legs.size(); ++i) {
     const LegModel& leg = model.legs[i];
-    const double phi = i < pose.hip_angle_rad.size() ? pose.hip_angle_rad[i] : 0.0;
+    const double phi = leg_value(pose.hip_angle_rad, i);
+    const double length = leg.spring.rest_length_m - leg_value(pose.compression_m, i);
     const Eigen::Vector3d toe_centre =
         body_rot * leg.hip_m +
         Eigen::Vector3d(std::sin(pose.pitch_rad + phi), -std::cos(pose.pitch_rad + phi), 0) *
-            (leg.spring.rest_length_m - leg.toe.radius_m);
+            (length - leg.toe.radius_m);
     lowest = std::min(lowest, toe_centre.y() - leg.toe.radius_m);
   }
   return lowest;
+}
+
+// The stops are stiff springs: a leg in motion (a state put back by a return map) may
+// be a little beyond one; a start from a file is within its travel (the loader checks).
+void check_compressions(const Model& model, const InitialPose& pose) {
+  for (size_t i = 0; i < model.legs.size(); ++i) {
+    const double c = leg_value(pose.compression_m, i), travel = model.legs[i].spring.travel_m;
+    if (c >= -kMaxStopStretch_m && c <= travel + kMaxStopStretch_m) continue;
+    std::ostringstream os;
+    os << std::setprecision(3) << "initial.compression_m of leg '" << model.legs[i].name
+       << "' = " << c << " m is outside its travel (0 to " << travel << " m)";
+    throw ModelError(os.str());
+  }
+}
+
+double start_height_m(const InitialPose& pose, double lowest) {
+  if (pose.height_m < 0) return 0.01 - lowest;  // default: lowest toe 1 cm above the ground
+  if (pose.height_m + lowest < -kMaxStartPenetration_m) {
+    std::ostringstream os;
+    os << std::setprecision(3) << "initial.height_m = " << pose.height_m
+       << " m puts the lowest toe " << -(pose.height_m + lowest)
+       << " m into the ground: use at least " << -lowest
+       << " m in this pose, or leave it out (toes 1 cm above the ground)";
+    throw ModelError(os.str());
+  }
+  return pose.height_m;
 }
 
 }  // namespace
 
 void Physics::place(const Model& model, const InitialPose& pose) {
   Impl& p = *impl_;
+  check_compressions(model, pose);
   const Eigen::Matrix3d body_rot =
       Eigen::AngleAxisd(pose.pitch_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const double lowest = lowest_toe_m(model, pose, body_rot);
-  double height = pose.height_m;
-  if (height < 0) {
-    height = 0.01 - lowest;  // default: lowest toe 1 cm above the ground
-  } else if (height + lowest < -kMaxStartPenetration_m) {
-    std::ostringstream os;
-    os << std::setprecision(3) << "initial.height_m = " << height << " m puts the lowest toe "
-       << -(height + lowest) << " m into the ground: use at least " << -lowest
-       << " m in this pose, or leave it out (toes 1 cm above the ground)";
-    throw ModelError(os.str());
-  }
-  const Eigen::Vector3d origin(pose.x_m, height, 0);
-  auto put = [&](dBodyID body, const Eigen::Vector3d& pos, const Eigen::Matrix3d& rot) {
+  const Eigen::Vector3d origin(pose.x_m, start_height_m(pose, lowest_toe_m(model, pose, body_rot)),
+                               0);
+  const Eigen::Vector3d body_vel(pose.vx_mps, pose.vy_mps, 0);
+  const Eigen::Vector3d body_omega(0, 0, pose.pitch_rate_radps);
+  auto put = [&](dBodyID body, const Eigen::Vector3d& pos, const Eigen::Matrix3d& rot,
+                 const Eigen::Vector3d& vel, const Eigen::Vector3d& omega) {
     dBodySetPosition(body, pos.x(), pos.y(), pos.z());
     set_rotation(body, rot);
-    dBodySetLinearVel(body, pose.vx_mps, pose.vy_mps, 0);
-    dBodySetAngularVel(body, 0, 0, 0);
+    dBodySetLinearVel(body, vel.x(), vel.y(), vel.z());
+    dBodySetAngularVel(body, omega.x(), omega.y(), omega.z());
   };
-  put(p.torso, origin, body_rot);
+  put(p.torso, origin, body_rot, body_vel, body_omega);
   for (size_t i = 0; i < model.legs.size(); ++i) {
     const LegModel& leg = model.legs[i];
-    const double phi = i < pose.hip_angle_rad.size() ? pose.hip_angle_rad[i] : 0.0;
+    const double phi = leg_value(pose.hip_angle_rad, i);
     const Eigen::Matrix3d leg_rot =
         body_rot * Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    const Eigen::Vector3d hip_world = origin + body_rot * leg.hip_m;
+    const Eigen::Vector3d hip_arm = body_rot * leg.hip_m;
+    const Eigen::Vector3d hip_world = origin + hip_arm;
+    const Eigen::Vector3d hip_vel = body_vel + body_omega.cross(hip_arm);
+    const Eigen::Vector3d leg_omega(0, 0,
+                                    pose.pitch_rate_radps + leg_value(pose.hip_rate_radps, i));
     const Eigen::Vector3d down = leg_rot * Eigen::Vector3d(0, -1, 0);
-    put(p.legs[i].upper, hip_world + down * leg.upper.com_from_hip_m, leg_rot);
-    put(p.legs[i].lower, hip_world + down * leg.lower.com_from_hip_m, leg_rot);
+    // The slider's position is minus the compression: the lower segment slides up.
+    const Eigen::Vector3d upper_arm = down * leg.upper.com_from_hip_m;
+    const Eigen::Vector3d lower_arm =
+        down * (leg.lower.com_from_hip_m - leg_value(pose.compression_m, i));
+    put(p.legs[i].upper, hip_world + upper_arm, leg_rot, hip_vel + leg_omega.cross(upper_arm),
+        leg_omega);
+    put(p.legs[i].lower, hip_world + lower_arm, leg_rot,
+        hip_vel + leg_omega.cross(lower_arm) + down * leg_value(pose.length_rate_mps, i),
+        leg_omega);
+  }
+}
+
+// ---- perturbing the mechanism -------------------------------------------------------
+
+namespace {
+
+// Turns `body` by `angle_rad` about the z axis through `pivot`, which moves at
+// `pivot_vel`, and adds the velocity of a rigid turn at `rate_radps` about it: the
+// body's motion relative to the pivot turns with it.
+void turn_about(dBodyID body, const Eigen::Vector3d& pivot, const Eigen::Vector3d& pivot_vel,
+                double angle_rad, double rate_radps) {
+  const Eigen::Matrix3d turn =
+      Eigen::AngleAxisd(angle_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d pos = pivot + turn * (to_eigen(dBodyGetPosition(body)) - pivot);
+  const Eigen::Vector3d vel = pivot_vel + turn * (to_eigen(dBodyGetLinearVel(body)) - pivot_vel) +
+                              Eigen::Vector3d(0, 0, rate_radps).cross(pos - pivot);
+  const Eigen::Vector3d omega =
+      turn * to_eigen(dBodyGetAngularVel(body)) + Eigen::Vector3d(0, 0, rate_radps);
+  set_rotation(body, turn * to_matrix(dBodyGetRotation(body)));
+  dBodySetPosition(body, pos.x(), pos.y(), pos.z());
+  dBodySetLinearVel(body, vel.x(), vel.y(), vel.z());
+  dBodySetAngularVel(body, omega.x(), omega.y(), omega.z());
+}
+
+void shift(dBodyID body, const MechanismDelta& d) {
+  const dReal* p = dBodyGetPosition(body);
+  dBodySetPosition(body, p[0] + d.x_m, p[1] + d.y_m, p[2]);
+  const dReal* v = dBodyGetLinearVel(body);
+  dBodySetLinearVel(body, v[0] + d.vx_mps, v[1] + d.vy_mps, v[2]);
+}
+
+}  // namespace
+
+void Physics::perturb(const Model& model, const MechanismDelta& d) {
+  Impl& p = *impl_;
+  for (size_t i = 0; i < model.legs.size(); ++i) {
+    const double angle = leg_value(d.hip_rad, i), rate = leg_value(d.hip_rate_radps, i);
+    if (angle == 0 && rate == 0) continue;
+    dVector3 hip, hip_vel;
+    dJointGetHingeAnchor2(p.legs[i].hip, hip);  // the hip on the body (the hinge's second)
+    dBodyGetPointVel(p.torso, hip[0], hip[1], hip[2], hip_vel);
+    for (dBodyID b : {p.legs[i].upper, p.legs[i].lower})
+      turn_about(b, to_eigen(hip), to_eigen(hip_vel), angle, rate);
+  }
+  const Eigen::Vector3d centre = to_eigen(dBodyGetPosition(p.torso));
+  const Eigen::Vector3d centre_vel = to_eigen(dBodyGetLinearVel(p.torso));
+  std::vector<dBodyID> bodies = {p.torso};
+  for (const Impl::Leg& L : p.legs) bodies.insert(bodies.end(), {L.upper, L.lower});
+  for (dBodyID b : bodies) {
+    if (d.pitch_rad != 0 || d.pitch_rate_radps != 0)
+      turn_about(b, centre, centre_vel, d.pitch_rad, d.pitch_rate_radps);
+    shift(b, d);
   }
 }
 

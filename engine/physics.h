@@ -11,13 +11,31 @@
 
 namespace scout {
 
+// The planar state of the mechanism (docs/scenarios.md, "The start"): the body's
+// position, pitch and their rates, and per leg the hip angle, the spring's compression
+// and their rates. Roll, yaw and sideways motion start at zero.
 struct InitialPose {
-  double x_m = 0;                     // m, forward position of the body
-  double height_m = -1;               // m, body centre height (< 0: toes just above ground)
-  double pitch_rad = 0;               // rad
-  double vx_mps = 0;                  // m/s, forward velocity of every body
-  double vy_mps = 0;                  // m/s, vertical velocity
-  std::vector<double> hip_angle_rad;  // rad per leg (missing legs: 0)
+  double x_m = 0;                       // m, forward position of the body
+  double height_m = -1;                 // m, body centre height (< 0: toes just above ground)
+  double pitch_rad = 0;                 // rad
+  double vx_mps = 0;                    // m/s, forward velocity of the body's centre
+  double vy_mps = 0;                    // m/s, vertical velocity of the body's centre
+  double pitch_rate_radps = 0;          // rad/s, nose up positive
+  std::vector<double> hip_angle_rad;    // rad per leg (missing legs: 0)
+  std::vector<double> hip_rate_radps;   // rad/s per leg, relative to the body (missing: 0)
+  std::vector<double> compression_m;    // m per leg, rest length minus length (missing: 0)
+  std::vector<double> length_rate_mps;  // m/s per leg, lengthening positive (missing: 0)
+};
+
+// A small change of the planar state, applied to the mechanism as it is (every body
+// moved rigidly), so that a zero change changes nothing, not even the joints' slack.
+struct MechanismDelta {
+  double x_m = 0, y_m = 0;             // m, the whole robot moved
+  double pitch_rad = 0;                // rad, the whole robot turned about the body's centre
+  double vx_mps = 0, vy_mps = 0;       // m/s, added to every body
+  double pitch_rate_radps = 0;         // rad/s, a rigid turn of the whole robot added
+  std::vector<double> hip_rad;         // rad per leg: the leg turned about its hip
+  std::vector<double> hip_rate_radps;  // rad/s per leg: a turn of the leg about its hip added
 };
 
 class Physics {
@@ -27,7 +45,12 @@ class Physics {
   Physics(const Physics&) = delete;
   Physics& operator=(const Physics&) = delete;
 
+  // Puts every body where the pose says, with velocities that fit the joints. Throws
+  // ModelError for a toe deep in the ground or a compression beyond the leg's travel.
   void place(const Model& model, const InitialPose& pose);
+
+  // Applies `delta` to the bodies where they are now (legs first, then the whole robot).
+  void perturb(const Model& model, const MechanismDelta& delta);
 
   // Reads body and leg kinematics (angles, lengths, rates, spring forces, contacts).
   void sense(const Model& model, State& state) const;

@@ -25,8 +25,38 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// A timed change: native switches and friction go to the simulator, the rest to
-// the controller.
+// Per-leg start values named by leg or pair, as the leg-indexed vector the pose holds.
+std::vector<double> per_leg(const Scenario& sc, const Model& model,
+                            const std::map<std::string, double>& by_name, const char* field,
+                            double scale) {
+  std::vector<double> out(model.legs.size(), 0.0);
+  for (const auto& [leg, value] : by_name) {
+    const int i = model.leg_index(leg);
+    if (i >= 0) {
+      out[i] = value * scale;
+      continue;
+    }
+    const auto pair = std::find_if(model.pairs.begin(), model.pairs.end(),
+                                   [&](const LegPair& p) { return p.name == leg; });
+    if (pair == model.pairs.end())
+      throw ModelError(sc.source + ": initial." + field + " names no leg or pair '" + leg + "'");
+    for (const int k : pair->legs) out[k] = value * scale;
+  }
+  return out;
+}
+
+SimConfig sim_config(const Scenario& sc, const Model& model) {
+  SimConfig cfg = sc.sim;
+  InitialPose& p = cfg.initial;
+  p.hip_angle_rad = per_leg(sc, model, sc.initial_hip_deg, "hip_deg", M_PI / 180.0);
+  p.hip_rate_radps = per_leg(sc, model, sc.initial_hip_rate_degps, "hip_rate_degps", M_PI / 180.0);
+  p.compression_m = per_leg(sc, model, sc.initial_compression_m, "compression_m", 1.0);
+  p.length_rate_mps = per_leg(sc, model, sc.initial_length_rate_mps, "length_rate_mps", 1.0);
+  return cfg;
+}
+
+}  // namespace
+
 void apply_event(const ScenarioEvent& e, Simulator& sim, Controller& controller) {
   std::string error;
   if (e.name.rfind("native.", 0) == 0) {
@@ -37,26 +67,6 @@ void apply_event(const ScenarioEvent& e, Simulator& sim, Controller& controller)
     controller.set_param(e.name.rfind("params.", 0) == 0 ? e.name.substr(7) : e.name, e.value);
   }
 }
-
-SimConfig sim_config(const Scenario& sc, const Model& model) {
-  SimConfig cfg = sc.sim;
-  cfg.initial.hip_angle_rad.assign(model.legs.size(), 0.0);
-  for (const auto& [leg, deg] : sc.initial_hip_deg) {
-    const int i = model.leg_index(leg);
-    if (i >= 0) {
-      cfg.initial.hip_angle_rad[i] = deg * M_PI / 180.0;
-      continue;
-    }
-    const auto pair = std::find_if(model.pairs.begin(), model.pairs.end(),
-                                   [&](const LegPair& p) { return p.name == leg; });
-    if (pair == model.pairs.end())
-      throw ModelError(sc.source + ": initial.hip_deg names no leg or pair '" + leg + "'");
-    for (const int k : pair->legs) cfg.initial.hip_angle_rad[k] = deg * M_PI / 180.0;
-  }
-  return cfg;
-}
-
-}  // namespace
 
 Simulator make_simulator(const Scenario& sc, const Model& model) {
   try {
@@ -139,8 +149,8 @@ void settle_crash_and_posture(const Scenario& sc, const Model& model, const Stat
   }
 }
 
-// Gait failures are looked for in running scenarios; a sequence that states its final
-// posture lies down on purpose. The pitch bound is resolved here once, not every tick.
+}  // namespace
+
 FailureConfig failure_config(const Scenario& sc, const Model& model) {
   FailureConfig f = sc.failure;
   f.pitch_limit_deg = pitch_limit_deg(model, f);
@@ -150,8 +160,6 @@ FailureConfig failure_config(const Scenario& sc, const Model& model) {
   }
   return f;
 }
-
-}  // namespace
 
 Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_controller,
                      const RunOptions& opt) {

@@ -34,6 +34,14 @@ Simulator make_simulator(const Scenario& scenario, const Model& model);
 // and its final posture names real legs. Throws ModelError.
 void check_setup(const Scenario& scenario, const Model& model);
 
+// A timed change: native switches and friction go to the simulator, the rest to the
+// controller. Throws Error for a bad native value.
+void apply_event(const ScenarioEvent& event, Simulator& sim, Controller& controller);
+
+// The failure detector's settings for a run of `scenario`: a sequence that states its
+// final posture lies down on purpose; the pitch bound is resolved here once.
+FailureConfig failure_config(const Scenario& scenario, const Model& model);
+
 // Never throws for script or divergence errors: they end up in Summary::error.
 // Throws OutputError when an output could not be written (a full disk: after trying
 // every file), Error when the setup is invalid.

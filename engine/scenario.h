@@ -29,11 +29,15 @@ struct Scenario {
   double log_rate_hz = 1000;    // rows per simulated second (at most one per tick)
   double seed = 1;              // seeds the controller's math.random (an integer >= 0)
   SimConfig sim;                // dt, friction, native switches, initial pose
-  std::map<std::string, double> initial_hip_deg;  // deg per leg name
-  std::map<std::string, ParamValue> params;       // handed to the controller
-  std::vector<ScenarioEvent> events;              // sorted by time
-  PostureCheck final_posture;                     // a sequence's end (engine/posture.h)
-  FailureConfig failure;                          // when the gait has failed (gait_failure.h)
+  // Per leg or pair name, at the start (the rest of the start is in sim.initial).
+  std::map<std::string, double> initial_hip_deg;          // deg
+  std::map<std::string, double> initial_hip_rate_degps;   // deg/s, relative to the body
+  std::map<std::string, double> initial_compression_m;    // m, rest length minus length
+  std::map<std::string, double> initial_length_rate_mps;  // m/s, lengthening positive
+  std::map<std::string, ParamValue> params;               // handed to the controller
+  std::vector<ScenarioEvent> events;                      // sorted by time
+  PostureCheck final_posture;                             // a sequence's end (engine/posture.h)
+  FailureConfig failure;  // when the gait has failed (gait_failure.h)
 };
 
 constexpr double kMaxDuration_s = 1e6;    // s, a longer run is surely a typo

@@ -72,6 +72,11 @@ void Simulator::set_ground_friction(double friction) {
   physics_.set_ground_friction(friction);
 }
 
+void Simulator::perturb_mechanism(const MechanismDelta& delta) {
+  physics_.perturb(model_, delta);
+  physics_.sense(model_, state_);
+}
+
 void Simulator::tick(Controller& controller, Command& cmd) {
   cmd.torque_nm.assign(model_.legs.size(), 0.0);
   cmd.channels.clear();

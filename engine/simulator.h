@@ -48,6 +48,10 @@ class Simulator {
   const Physics& physics() const { return physics_; }
   NativeConfig& native() { return config_.native; }
   void set_ground_friction(double friction);
+  // Moves the mechanism by `delta` now, between two ticks (a return map's
+  // perturbation, engine/section_run.h). The controller's and the leg sensors' own
+  // states are kept: they see the new state at the next tick.
+  void perturb_mechanism(const MechanismDelta& delta);
 
   // One control period: controller, slip prevention, then the physics sub-steps with
   // the motor region applied at each sub-step's hip speed.

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "bindings/model_loader.h"
+#include "engine/error.h"
 #include "engine/simulator.h"
 
 namespace scout {
@@ -108,6 +109,87 @@ TEST(Physics, FrictionIsACoefficientNotAForce) {
     } else {
       EXPECT_GT(max_slip, 0.05) << "mu " << mu;
     }
+  }
+}
+
+// ---- placing a full state -----------------------------------------------------------
+
+TEST(Physics, PlacingAPoseWithRatesReadsItBack) {
+  const Model m = planar();
+  SimConfig cfg;
+  InitialPose& p = cfg.initial;
+  p = {0.3, 0.6, 0.05, 1.2, -0.4, -2.5, {0.3, -0.2}, {4.0, -3.0}, {0.02, 0.0}, {-0.7, 0.0}};
+  const Simulator sim(m, cfg);
+  const State& s = sim.state();
+  EXPECT_NEAR(s.body.pos_m.x(), 0.3, 1e-12);
+  EXPECT_NEAR(s.body.pos_m.y(), 0.6, 1e-12);
+  EXPECT_NEAR(s.body.pitch_rad, 0.05, 1e-12);
+  EXPECT_NEAR(s.body.vel_mps.x(), 1.2, 1e-12);
+  EXPECT_NEAR(s.body.vel_mps.y(), -0.4, 1e-12);
+  EXPECT_NEAR(s.body.pitch_rate_radps, -2.5, 1e-12);
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_NEAR(s.legs[i].hip_angle_rad, p.hip_angle_rad[i], 1e-9) << i;
+    EXPECT_NEAR(s.legs[i].hip_rate_radps, p.hip_rate_radps[i], 1e-9) << i;
+    EXPECT_NEAR(s.legs[i].compression_m, p.compression_m[i], 1e-9) << i;
+    EXPECT_NEAR(s.legs[i].length_rate_mps, p.length_rate_mps[i], 1e-9) << i;
+  }
+}
+
+TEST(Physics, ACompressionBeyondTheTravelIsRefusedNamingTheLeg) {
+  const Model m = planar();
+  SimConfig cfg;
+  cfg.initial.height_m = 1.0;
+  cfg.initial.compression_m = {0.5, 0.0};
+  try {
+    const Simulator sim(m, cfg);
+    FAIL() << "no error";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("initial.compression_m of leg 'front' = 0.5 m"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// What a return map relies on (engine/section_run.h): a perturbation in flight moves
+// the state by what it names and leaves the rest, down to the joints' slack, as it was.
+TEST(Physics, APerturbationMovesOnlyWhatItNames) {
+  const Model m = planar();
+  SimConfig cfg;
+  cfg.native.motor_model = false;
+  cfg.native.slip_prevention = false;
+  cfg.initial.height_m = 1.0;
+  cfg.initial.vx_mps = 1.0;
+  cfg.initial.pitch_rate_radps = 2.0;
+  cfg.initial.hip_rate_radps = {3.0, -1.0};
+  Simulator sim(m, cfg);
+  ConstantTorque c;
+  c.torque_nm = {0.5, -0.3};
+  Command cmd;
+  for (int k = 0; k < 100; ++k) sim.tick(c, cmd);
+  const State before = sim.state();
+  MechanismDelta d;
+  d.pitch_rad = 0.01;
+  d.vx_mps = 0.02;
+  d.vy_mps = -0.03;
+  d.pitch_rate_radps = 0.4;
+  d.hip_rad = {0.05, 0};
+  d.hip_rate_radps = {0, -0.6};
+  sim.perturb_mechanism(d);
+  const State& after = sim.state();
+  EXPECT_NEAR(after.body.pitch_rad - before.body.pitch_rad, 0.01, 1e-12);
+  EXPECT_NEAR(after.body.vel_mps.x() - before.body.vel_mps.x(), 0.02, 1e-12);
+  EXPECT_NEAR(after.body.vel_mps.y() - before.body.vel_mps.y(), -0.03, 1e-12);
+  EXPECT_NEAR(after.body.pitch_rate_radps - before.body.pitch_rate_radps, 0.4, 1e-12);
+  EXPECT_NEAR(after.body.pos_m.y(), before.body.pos_m.y(), 1e-12);
+  EXPECT_NEAR(after.legs[0].hip_angle_rad - before.legs[0].hip_angle_rad, 0.05, 1e-9);
+  EXPECT_NEAR(after.legs[1].hip_angle_rad, before.legs[1].hip_angle_rad, 1e-9);
+  EXPECT_NEAR(after.legs[0].hip_rate_radps, before.legs[0].hip_rate_radps, 1e-9);
+  EXPECT_NEAR(after.legs[1].hip_rate_radps - before.legs[1].hip_rate_radps, -0.6, 1e-9);
+  // A leg turned about its hip keeps its length rate, but for its centres' distance off
+  // the axis (the joints' slack, some 1e-8 m) times the added turn rate.
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_NEAR(after.legs[i].length_m, before.legs[i].length_m, 1e-12) << i;
+    EXPECT_NEAR(after.legs[i].length_rate_mps, before.legs[i].length_rate_mps, 1e-7) << i;
   }
 }
 

@@ -6,7 +6,9 @@
 #include <filesystem>
 #include <string>
 
+#include "bindings/model_loader.h"
 #include "engine/error.h"
+#include "engine/runner.h"
 
 namespace scout {
 namespace {
@@ -241,6 +243,44 @@ TEST(ScenarioLoader, AStartNoPoseCanHaveIsRefused) {
   const std::string pitch = load_error("huge_pitch.lua");
   EXPECT_NE(pitch.find("initial.pitch_deg"), std::string::npos) << pitch;
   EXPECT_NE(pitch.find("from -180 to 180"), std::string::npos) << pitch;
+}
+
+TEST(ScenarioLoader, TheWholeStartIsRead) {
+  const Scenario s = load_scenario(test_scenario("full_start.lua"));
+  const InitialPose& p = s.sim.initial;
+  EXPECT_DOUBLE_EQ(p.x_m, 0.5);
+  EXPECT_DOUBLE_EQ(p.height_m, 0.6);
+  EXPECT_DOUBLE_EQ(p.vy_mps, -0.2);
+  EXPECT_NEAR(p.pitch_rate_radps, -150 * M_PI / 180, 1e-12);
+  EXPECT_DOUBLE_EQ(s.initial_hip_rate_degps.at("front"), 100);
+  EXPECT_DOUBLE_EQ(s.initial_hip_rate_degps.at("back"), -50);
+  EXPECT_DOUBLE_EQ(s.initial_compression_m.at("front"), 0.01);
+  EXPECT_DOUBLE_EQ(s.initial_length_rate_mps.at("front"), -0.5);
+}
+
+TEST(ScenarioLoader, TheWholeStartReachesTheSimulator) {
+  const Scenario s = load_scenario(test_scenario("full_start.lua"));
+  const Model m = load_model(s.model_path, s.model_path);
+  const Simulator sim = make_simulator(s, m);
+  const State& st = sim.state();
+  EXPECT_NEAR(st.body.pitch_rate_radps, -150 * M_PI / 180, 1e-9);
+  EXPECT_NEAR(st.body.vel_mps.y(), -0.2, 1e-12);
+  EXPECT_NEAR(st.legs[m.leg_index("front")].hip_rate_radps, 100 * M_PI / 180, 1e-9);
+  EXPECT_NEAR(st.legs[m.leg_index("back")].hip_rate_radps, -50 * M_PI / 180, 1e-9);
+  EXPECT_NEAR(st.legs[m.leg_index("front")].compression_m, 0.01, 1e-9);
+  EXPECT_NEAR(st.legs[m.leg_index("front")].length_rate_mps, -0.5, 1e-9);
+}
+
+TEST(ScenarioLoader, StartRatesOutOfRangeAreRefusedByName) {
+  const std::string hip = load_error("huge_rates.lua");
+  EXPECT_NE(hip.find("initial.hip_rate_degps.front"), std::string::npos) << hip;
+  EXPECT_NE(hip.find("from -36000 to 36000 (deg/s)"), std::string::npos) << hip;
+  const std::string pitch = load_error("huge_pitch_rate.lua");
+  EXPECT_NE(pitch.find("initial.pitch_rate_degps"), std::string::npos) << pitch;
+  EXPECT_NE(pitch.find("-3600 to 3600"), std::string::npos) << pitch;
+  const std::string length = load_error("negative_compression.lua");
+  EXPECT_NE(length.find("initial.compression_m.back"), std::string::npos) << length;
+  EXPECT_NE(length.find("from 0 to 1"), std::string::npos) << length;
 }
 
 TEST(ScenarioLoader, MissingControllerIsNamed) {
