@@ -49,6 +49,8 @@ add_library(scoutsim_engine STATIC
   engine/leg_pair.cpp engine/turn_metrics.cpp engine/posture.cpp
   engine/gait_failure.cpp engine/touchdown_metrics.cpp engine/unison_metrics.cpp engine/json.cpp
   engine/output_dir.cpp engine/model_json.cpp
+  engine/poincare.cpp engine/return_map.cpp engine/section_run.cpp engine/stability.cpp
+  engine/stability_report.cpp
 )
 
 target_include_directories(scoutsim_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -72,7 +74,7 @@ add_subdirectory(render)
 
 # ---- command line -----------------------------------------------------------------
 add_executable(scoutsim app/main.cpp app/cli.cpp app/usage.cpp app/view_command.cpp
-               app/reference.cpp)
+               app/reference.cpp app/stability_command.cpp)
 target_link_libraries(scoutsim PRIVATE scoutsim_bindings scoutsim_render)
 
 # ---- tests ------------------------------------------------------------------------

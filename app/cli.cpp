@@ -14,6 +14,7 @@
 #include <iostream>
 
 #include "app/reference.h"
+#include "app/stability_command.h"
 #include "app/usage.h"
 #include "app/view_command.h"
 #include "bindings/lua_controller.h"
@@ -54,7 +55,8 @@ struct Options {
   // Frames: the flags as given, checked by frame_options().
   std::string frames_dir, video_file, fps, size, camera;
   bool no_overlay = false, overwrite = false;
-  bool view = false;  // run: write DIR/view.html at the end
+  bool view = false;                        // run: write DIR/view.html at the end
+  std::string section, step_scale, settle;  // stability: as given (empty: not given)
 };
 
 Options parse(const std::vector<std::string>& args) {
@@ -88,6 +90,12 @@ Options parse(const std::vector<std::string>& args) {
     } else if (a == "--after") {
       o.after = value("--after");
       o.stance_flags = true;
+    } else if (a == "--section") {
+      o.section = value("--section");
+    } else if (a == "--step-scale") {
+      o.step_scale = value("--step-scale");
+    } else if (a == "--settle") {
+      o.settle = value("--settle");
     } else if (a == "--frames") {
       o.frames_dir = value("--frames");
     } else if (a == "--video") {
@@ -465,6 +473,17 @@ int cmd_stance(const Options& o) {
   return s.error.empty() ? 0 : 1;
 }
 
+int run_stability(const Options& o) {
+  const Loaded l = load(o);
+  StabilityFlags f;
+  if (!o.section.empty()) f.section = o.section;
+  if (!o.step_scale.empty()) f.step_scale = o.step_scale;
+  if (!o.settle.empty()) f.settle = o.settle;
+  f.out_dir = o.out_dir.empty() ? default_out_dir(o.scenario) : o.out_dir;
+  f.quiet = o.quiet;
+  return scout::cmd_stability(l.scenario, l.model, f);
+}
+
 int cmd_check(const Options& o) {
   Loaded l = load(o);
   check_setup(l.scenario, l.model);
@@ -494,6 +513,7 @@ int cli_main(const std::vector<std::string>& args) {
                     : topic == "bench-render" ? kBenchRenderUsage
                     : topic == "check"        ? kCheckUsage
                     : topic == "stance"       ? kStanceUsage
+                    : topic == "stability"    ? kStabilityUsage
                     : topic == "view"         ? usage::kViewUsage
                                               : kUsage);
       return 0;
@@ -503,6 +523,7 @@ int cli_main(const std::vector<std::string>& args) {
                         : o.command == "bench-render" ? kBenchRenderUsage
                         : o.command == "check"        ? kCheckUsage
                         : o.command == "stance"       ? kStanceUsage
+                        : o.command == "stability"    ? kStabilityUsage
                                                       : nullptr;
     if (!usage) throw UsageError("unknown command '" + o.command + "'");
     if (o.help) {
@@ -512,12 +533,16 @@ int cli_main(const std::vector<std::string>& args) {
     if (o.stance_flags && o.command != "stance")
       throw UsageError("--leg and --after are options of stance");
     if (o.view && o.command != "run") throw UsageError("--view is an option of run");
+    if ((!o.section.empty() || !o.step_scale.empty() || !o.settle.empty()) &&
+        o.command != "stability")
+      throw UsageError("--section, --step-scale and --settle are options of stability");
     if (o.command == "run") return cmd_run(o);
     if (o.command == "bench-render") return cmd_bench_render(o);
     if (wants_frames(o)) throw UsageError("--frames and --video are options of run");
     reject_frame_flags(o);
     if (o.command == "bench") return cmd_bench(o);
     if (o.command == "stance") return cmd_stance(o);
+    if (o.command == "stability") return run_stability(o);
     return cmd_check(o);
   } catch (const UsageError& e) {
     std::cerr << "scoutsim: " << e.what() << "\n"

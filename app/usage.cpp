@@ -10,6 +10,8 @@ const char* const kUsage =
     "  bench SCENARIO    time a scenario without writing files\n"
     "  check SCENARIO    load the scenario, model and controller, run nothing\n"
     "  stance SCENARIO   compare one simulated stance with the analytic model\n"
+    "  stability SCENARIO\n"
+    "                    the gait's return map: fixed point, eigenvalues, stable or not\n"
     "  plot DIR [DIR...] draw a run's log.csv as PNG figures, or overlay runs\n"
     "  view DIR          write DIR/view.html, a page that replays the run in a browser\n"
     "  reference model|scenario\n"
