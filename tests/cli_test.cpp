@@ -18,11 +18,26 @@ using test::scoutsim;
 
 TEST(Cli, HelpForEveryCommand) {
   for (const char* args : {"--help", "help", "run --help", "bench --help", "check --help",
-                           "stance --help", "help stance"}) {
+                           "stance --help", "help stance", "stability --help", "help stability"}) {
     const CliResult r = scoutsim(args);
     EXPECT_EQ(r.code, 0) << args;
     EXPECT_TRUE(has(r, "usage: scoutsim")) << args << ": " << r.out;
   }
+}
+
+TEST(Cli, StabilityRefusesABadSectionAndItsFlagsElsewhere) {
+  const CliResult bad = scoutsim("stability examples/bound_open_loop.lua --section side");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_TRUE(has(bad, "--section needs front-touchdown or apex (got 'side')")) << bad.out;
+  const CliResult scale = scoutsim("stability examples/bound_open_loop.lua --step-scale -1");
+  EXPECT_EQ(scale.code, 2);
+  EXPECT_TRUE(has(scale, "--step-scale needs a number above 0")) << scale.out;
+  const CliResult elsewhere = scoutsim("run examples/bound_open_loop.lua --section apex");
+  EXPECT_EQ(elsewhere.code, 2);
+  EXPECT_TRUE(has(elsewhere, "are options of stability")) << elsewhere.out;
+  const CliResult three_d = scoutsim("stability examples/bound_3d.lua");
+  EXPECT_EQ(three_d.code, 2);
+  EXPECT_TRUE(has(three_d, "the section state is planar")) << three_d.out;
 }
 
 TEST(Cli, AUsageErrorIsOneLineAndAPointerToHelp) {
