@@ -115,6 +115,7 @@ std::string stability_json(const StabilityResult& r) {
     << ",\n  \"largest_abs_eigenvalue_half_steps\": "
     << json_number(r.spectrum_half.spectral_radius)
     << ",\n  \"step_change\": " << json_number(r.step_change)
+    << ",\n  \"verdict\": " << json_string(verdict(r))
     << ",\n  \"stable\": " << (r.spectrum.stable && r.spectrum_half.stable ? "true" : "false")
     << ",\n  \"points_per_side\": " << r.points << ",\n  \"runs\": " << r.runs << "\n}\n";
   return o.str();

@@ -52,7 +52,11 @@ TEST(Stability, OpenLoopBoundC1IsStable) {
   EXPECT_LT(r.spectrum_half.spectral_radius, 1.0) << stability_report(r);
   EXPECT_GT(r.spectrum.spectral_radius, 0.3) << "a bound forgets its state in one stride?";
   EXPECT_EQ(r.runs, 2 + 2 * (2 * 4 * 8 + 1));  // 8 coordinates, 4 points a side
-  EXPECT_NE(stability_json(r).find("\"stable\": true"), std::string::npos);
+  const std::string json = stability_json(r);
+  EXPECT_NE(json.find("\"stable\": true"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"verdict\": \"Stable: largest |lambda| < 1 at both step sizes\""),
+            std::string::npos)
+      << json;
 }
 
 // C2 with ideal actuators falls after its switch at 3 s (docs/results.md): not stable.
