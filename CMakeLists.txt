@@ -51,6 +51,8 @@ add_library(scoutsim_engine STATIC
   engine/gait_failure.cpp engine/touchdown_metrics.cpp engine/unison_metrics.cpp engine/json.cpp
   engine/output_dir.cpp engine/model_json.cpp engine/log_row.cpp engine/sweep_plan.cpp
   engine/sweep_results.cpp engine/tune_objective.cpp
+  engine/poincare.cpp engine/return_map.cpp engine/section_run.cpp engine/stability.cpp
+  engine/stability_report.cpp
 )
 
 target_include_directories(scoutsim_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -76,7 +78,7 @@ add_subdirectory(render)
 # ---- command line -----------------------------------------------------------------
 add_executable(scoutsim app/main.cpp app/cli.cpp app/usage.cpp app/view_command.cpp
                app/reference.cpp app/run_pool.cpp app/sweep_runs.cpp
-               app/sweep_command.cpp app/tune_command.cpp)
+               app/sweep_command.cpp app/tune_command.cpp app/stability_command.cpp)
 target_link_libraries(scoutsim PRIVATE scoutsim_bindings scoutsim_render PkgConfig::NLOPT)
 # Where `sweep --dask` finds the Python side (bindings/python/scoutsim/dask_runner.py).
 target_compile_definitions(scoutsim PRIVATE
