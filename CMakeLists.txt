@@ -41,6 +41,8 @@ add_library(scoutsim_engine STATIC
   engine/transmission.cpp
   engine/leg_sensor.cpp
   engine/physics.cpp
+  engine/terrain.cpp
+  engine/terrain_metrics.cpp
   engine/simulator.cpp
   engine/gait_metrics.cpp
   engine/log_writer.cpp

@@ -120,6 +120,61 @@ void read_events(lua::Table t, Scenario& s) {
                    [](const ScenarioEvent& a, const ScenarioEvent& b) { return a.t_s < b.t_s; });
 }
 
+// terrain = { { kind = "block" | "step" | "slope" | "patch", x_m, ... }, ... }: the
+// shape each kind takes is in engine/scenario_fields.cpp; engine/terrain.h checks the
+// whole (the ground above the floor, patches apart).
+double length_of(lua::Table& e, double x_m) {
+  if (e.has("length_m") && e.has("end_x_m")) e.fail("end_x_m", "and length_m: give one of them");
+  if (!e.has("end_x_m")) return e.number("length_m");
+  const double length = e.number("end_x_m") - x_m;
+  if (!(length > 0)) e.fail("end_x_m", "must be beyond x_m");
+  return length;
+}
+
+TerrainPiece read_piece(lua::Table& e) {
+  TerrainPiece p;
+  const std::string kind = e.text("kind");
+  p.x_m = e.number("x_m");
+  if (kind == "block") {
+    p.kind = TerrainKind::block;
+    p.length_m = length_of(e, p.x_m);
+    p.height_m = e.number("height_m");
+  } else if (kind == "step") {
+    p.kind = TerrainKind::step;
+    p.height_m = e.number("height_m");
+  } else if (kind == "slope") {
+    p.kind = TerrainKind::slope;
+    p.length_m = length_of(e, p.x_m);
+    if (e.has("rise_m") == e.has("angle_deg")) e.fail("rise_m", "or angle_deg: give one of them");
+    if (e.has("rise_m")) {
+      p.height_m = e.number("rise_m");
+    } else {
+      const double angle = e.number("angle_deg");
+      if (!(std::abs(angle) <= 80 && angle != 0))
+        e.fail("angle_deg", "must be from -80 to 80 deg, not 0");
+      p.height_m = std::tan(angle * kRad) * p.length_m;
+    }
+  } else if (kind == "patch") {
+    p.kind = TerrainKind::patch;
+    p.length_m = length_of(e, p.x_m);
+    p.friction = e.number("friction");
+  } else {
+    e.fail("kind", "must be block, step, slope or patch (got '" + kind + "')");
+  }
+  reject_undocumented(e, "terrain[i]");
+  return p;
+}
+
+void read_terrain(lua::Table t, Scenario& s) {
+  std::vector<TerrainPiece> pieces;
+  for (int i = 1; i <= t.length(); ++i) {
+    lua::Table e = t.element(i);
+    pieces.push_back(read_piece(e));
+  }
+  t.reject_unknown();
+  s.sim.terrain = Terrain(pieces, s.source);
+}
+
 // final_posture = { height_m, height_tol_m, pitch_deg, pitch_tol_deg, roll_tol_deg,
 //                   hip_deg = { <leg or pair> = deg }, hip_tol_deg, body_contact }
 void read_final_posture(lua::Table t, PostureCheck& c) {
@@ -204,6 +259,7 @@ Scenario load_scenario(const std::string& path) {
     for (const std::string& key : params.keys()) s.params[key] = read_value(params, key);
   }
   if (root.has("events")) read_events(root.table("events"), s);
+  if (root.has("terrain")) read_terrain(root.table("terrain"), s);
   if (root.has("final_posture")) read_final_posture(root.table("final_posture"), s.final_posture);
   s.description = root.text_or("description", "");
   s.figure = root.text_or("figure", "");

@@ -24,7 +24,7 @@ const char* const kLegColumns[] = {
 
 }  // namespace
 
-std::vector<std::string> LogWriter::state_columns(const Model& model) {
+std::vector<std::string> LogWriter::state_columns(const Model& model, bool terrain) {
   std::vector<std::string> cols = {"t",
                                    "x",
                                    "y",
@@ -45,10 +45,13 @@ std::vector<std::string> LogWriter::state_columns(const Model& model) {
                                    "sensed_speed_mps"};
   for (const LegModel& leg : model.legs)
     for (const char* c : kLegColumns) cols.push_back(leg.name + "_" + c);
+  if (terrain)
+    for (const LegModel& leg : model.legs) cols.push_back(leg.name + "_toe_height_m");
   return cols;
 }
 
-LogWriter::LogWriter(const std::string& path, const Model& model) : path_(path), model_(model) {
+LogWriter::LogWriter(const std::string& path, const Model& model, const Terrain& terrain)
+    : path_(path), model_(model), terrain_(terrain) {
   file_ = std::fopen(path.c_str(), "w");
   if (!file_) throw OutputError("cannot write " + path + ": " + std::strerror(errno));
 }
@@ -89,7 +92,7 @@ void LogWriter::header(const Command& cmd) {
   for (const auto& ch : cmd.channels) channels_.push_back(ch.first);
   std::sort(channels_.begin(), channels_.end());
   std::string line;
-  for (const std::string& c : state_columns(model_)) line += c + ",";
+  for (const std::string& c : state_columns(model_, !terrain_.empty())) line += c + ",";
   for (const std::string& c : channels_) line += "ctl_" + c + ",";
   line.back() = '\n';
   put_text(line);
@@ -188,6 +191,11 @@ void LogWriter::write(const State& s, const Command& cmd) {
     put(l.sensed_hip_rad * kDeg);
     put(l.sensed_length_m);
   }
+  // m, the toe's lowest point above the ground straight below it
+  if (!terrain_.empty())
+    for (size_t i = 0; i < s.legs.size(); ++i)
+      put(s.legs[i].toe_pos_m.y() - model_.legs[i].toe.radius_m -
+          terrain_.height_m(s.legs[i].toe_pos_m.x()));
   for (const std::string& name : channels_) {
     double v = NAN;
     for (const auto& ch : cmd.channels)

@@ -1,6 +1,7 @@
 // log.csv: a header row, then one row per logged control tick. Columns are in the
 // log frame (x forward, y left, z up, SI units; angles in degrees as the thesis
-// plots them). Per leg `<leg>_...`; controller channels `ctl_<name>`.
+// plots them). Per leg `<leg>_...`; with terrain, `<leg>_toe_height_m` per leg
+// after them; controller channels `ctl_<name>`.
 #pragma once
 
 #include <cstdio>
@@ -10,13 +11,15 @@
 #include "engine/controller.h"
 #include "engine/model.h"
 #include "engine/state.h"
+#include "engine/terrain.h"
 
 namespace scout {
 
 class LogWriter {
  public:
   // Every write is checked: a failure throws OutputError naming the file and the reason.
-  LogWriter(const std::string& path, const Model& model);
+  // With a non-empty terrain the log adds each toe's height above the local ground.
+  LogWriter(const std::string& path, const Model& model, const Terrain& terrain = Terrain());
   ~LogWriter();
   LogWriter(const LogWriter&) = delete;
   LogWriter& operator=(const LogWriter&) = delete;
@@ -28,7 +31,7 @@ class LogWriter {
   void finish();
   void flush();
   const std::vector<std::string>& dropped_channels() const { return dropped_; }
-  static std::vector<std::string> state_columns(const Model& model);
+  static std::vector<std::string> state_columns(const Model& model, bool terrain = false);
 
  private:
   void header(const Command& cmd);
@@ -40,6 +43,7 @@ class LogWriter {
   std::string path_;
   std::FILE* file_ = nullptr;
   const Model& model_;
+  Terrain terrain_;
   std::vector<std::string> channels_;
   std::vector<std::string> dropped_;
   bool header_done_ = false;

@@ -7,12 +7,16 @@
 #include <string>
 
 #include "engine/model.h"
+#include "engine/terrain.h"
 
 namespace scout {
 
 // {"name", "planar", "body": {"length_m", "height_m", "width_m", "mass_kg"},
 //  "legs": [{"name", "hip": {"forward_m", "left_m", "up_m"}, "rest_length_m",
 //            "travel_m", "toe_radius_m", "hip_limit_deg"}, ...]}
-std::string model_json(const Model& model);
+// With terrain, also "terrain": {"profile": [[x_m, z_m], ...] (the ground's outline,
+// left to right; two points at a vertical edge), "patches": [{"x0_m", "x1_m",
+// "friction"}, ...]}. A flat floor writes no "terrain".
+std::string model_json(const Model& model, const Terrain& terrain = Terrain());
 
 }  // namespace scout

@@ -19,6 +19,7 @@ namespace {
 
 constexpr int kMaxBodyContacts = 4;
 constexpr double kMaxStartPenetration_m = 0.002;  // m, a toe may start this far in the ground
+constexpr double kTerrainWidth_m = 20;            // m, terrain solids span the width (z)
 
 // ODE reports solver hiccups ("LCP internal error") through a process-wide hook;
 // they are counted, not printed, and a run's summary mentions them.
@@ -76,6 +77,7 @@ struct Physics::Impl {
   dWorldID world = nullptr;
   dSpaceID space = nullptr;
   dGeomID ground = nullptr;
+  std::vector<dGeomID> grounds;  // the floor plane, then the terrain's solids
   dJointGroupID contacts = nullptr;
   dBodyID torso = nullptr;
   dGeomID torso_geom = nullptr;
@@ -98,8 +100,8 @@ struct Physics::Impl {
   }
 };
 
-Physics::Physics(const Model& model, double ground_friction)
-    : impl_(std::make_unique<Impl>()), ground_friction_(ground_friction) {
+Physics::Physics(const Model& model, double ground_friction, const Terrain& terrain)
+    : impl_(std::make_unique<Impl>()), ground_friction_(ground_friction), terrain_(terrain) {
   init_ode_once();
   Impl& p = *impl_;
   p.world = dWorldCreate();
@@ -108,6 +110,15 @@ Physics::Physics(const Model& model, double ground_friction)
   p.space = dSimpleSpaceCreate(nullptr);
   p.contacts = dJointGroupCreate(0);
   p.ground = dCreatePlane(p.space, 0, 1, 0, 0);
+  p.grounds.push_back(p.ground);
+  for (const TerrainBox& t : terrain.solids()) {  // static: no body, never moved
+    dGeomID box = dCreateBox(p.space, t.length_m, t.height_m, kTerrainWidth_m);
+    dGeomSetPosition(box, t.centre_x_m, t.centre_y_m, 0);
+    dMatrix3 r;
+    dRFromAxisAndAngle(r, 0, 0, 1, t.angle_rad);
+    dGeomSetRotation(box, r);
+    p.grounds.push_back(box);
+  }
 
   // Build at the home pose: body at the origin, every leg straight down and fully
   // extended, so the joints' zero angle and zero position mean exactly that.
@@ -196,7 +207,74 @@ double lowest_toe_m(const Model& model, const InitialPose& pose, const Eigen::Ma
   return lowest;
 }
 
+// m, the highest ground under any toe in the initial pose (0 on a flat floor).
+double ground_under_toes_m(const Model& model, const InitialPose& pose,
+                           const Eigen::Matrix3d& body_rot, const Terrain& terrain) {
+  if (terrain.empty()) return 0;
+  double highest = -1e9;
+  for (size_t i = 0; i < model.legs.size(); ++i) {
+    const LegModel& leg = model.legs[i];
+    const double phi = i < pose.hip_angle_rad.size() ? pose.hip_angle_rad[i] : 0.0;
+    const double toe_x =
+        pose.x_m + (body_rot * leg.hip_m).x() +
+        std::sin(pose.pitch_rad + phi) * (leg.spring.rest_length_m - leg.toe.radius_m);
+    highest = std::max(highest, terrain.height_m(toe_x));
+  }
+  return highest;
+}
+
+std::string piece_text(const Terrain& terrain, double x_m) {
+  const int i = terrain.solid_piece_at(x_m);
+  if (i < 0) return "the terrain";
+  const TerrainPiece& p = terrain.pieces()[i];
+  std::ostringstream o;
+  o << std::setprecision(3) << "terrain[" << i + 1 << "] (a " << terrain_kind_name(p.kind)
+    << " from x = " << p.x_m << " m)";
+  return o.str();
+}
+
 }  // namespace
+
+// A toe or the body that starts inside a terrain piece would be thrown out of it by
+// the contacts: refused, naming the piece.
+void Physics::check_start_clear(const Model& model) const {
+  const Impl& p = *impl_;
+  for (size_t i = 0; i < model.legs.size(); ++i) {
+    dVector3 toe;
+    dGeomGetRelPointPos(p.legs[i].toe, 0, 0, 0, toe);
+    const double depth = model.legs[i].toe.radius_m - terrain_.clearance_m(toe[0], toe[1]);
+    if (depth > kMaxStartPenetration_m) {
+      std::ostringstream o;
+      o << std::setprecision(3) << piece_text(terrain_, toe[0])
+        << " overlaps the robot's start: the " << model.legs[i].name << " toe is " << depth
+        << " m inside the ground at x = " << toe[0]
+        << " m (move initial.x_m or the piece; initial.height_m may be left out)";
+      throw ModelError(o.str());
+    }
+  }
+  // The body's outline, every centimetre, against the ground.
+  const Eigen::Vector3d c = to_eigen(dBodyGetPosition(p.torso));
+  const Eigen::Matrix3d r = to_matrix(dBodyGetRotation(p.torso));
+  const Eigen::Vector3d half = model.body.size_m / 2;
+  const Eigen::Vector3d corners[4] = {{-half.x(), -half.y(), 0},
+                                      {half.x(), -half.y(), 0},
+                                      {half.x(), half.y(), 0},
+                                      {-half.x(), half.y(), 0}};
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector3d a = corners[k], b = corners[(k + 1) % 4];
+    const int n = 1 + static_cast<int>((b - a).norm() / 0.01);
+    for (int j = 0; j <= n; ++j) {
+      const Eigen::Vector3d q = c + r * (a + (b - a) * (static_cast<double>(j) / n));
+      if (terrain_.clearance_m(q.x(), q.y()) < -kMaxStartPenetration_m) {
+        std::ostringstream o;
+        o << std::setprecision(3) << piece_text(terrain_, q.x())
+          << " overlaps the robot's start: the body is inside the ground at x = " << q.x()
+          << " m (move initial.x_m or the piece)";
+        throw ModelError(o.str());
+      }
+    }
+  }
+}
 
 void Physics::place(const Model& model, const InitialPose& pose) {
   Impl& p = *impl_;
@@ -205,7 +283,8 @@ void Physics::place(const Model& model, const InitialPose& pose) {
   const double lowest = lowest_toe_m(model, pose, body_rot);
   double height = pose.height_m;
   if (height < 0) {
-    height = 0.01 - lowest;  // default: lowest toe 1 cm above the ground
+    // default: lowest toe 1 cm above the ground (the highest ground under a toe)
+    height = 0.01 - lowest + ground_under_toes_m(model, pose, body_rot, terrain_);
   } else if (height + lowest < -kMaxStartPenetration_m) {
     std::ostringstream os;
     os << std::setprecision(3) << "initial.height_m = " << height << " m puts the lowest toe "
@@ -231,6 +310,7 @@ void Physics::place(const Model& model, const InitialPose& pose) {
     put(p.legs[i].upper, hip_world + down * leg.upper.com_from_hip_m, leg_rot);
     put(p.legs[i].lower, hip_world + down * leg.lower.com_from_hip_m, leg_rot);
   }
+  if (!terrain_.empty()) check_start_clear(model);
 }
 
 // ---- reading the mechanism ----------------------------------------------------------
@@ -271,7 +351,9 @@ void Physics::sense(const Model& model, State& state) const {
     dVector3 toe;
     dGeomGetRelPointPos(L.toe, 0, 0, 0, toe);  // toe centre in world coordinates
     s.toe_pos_m = to_eigen(toe);
-    const bool contact = s.toe_pos_m.y() < leg.toe.radius_m;
+    const bool contact =
+        (terrain_.empty() ? s.toe_pos_m.y() : terrain_.clearance_m(toe[0], toe[1])) <
+        leg.toe.radius_m;
     s.toe_contact = contact;
     if (contact) {
       dVector3 v;
@@ -306,14 +388,15 @@ void Physics::step(const Model& model, const std::vector<double>& torque_nm, dou
 
   const double kp = model.contact.stiffness_npm;
   const bool planar = model.planar;
-  auto add_contacts = [&](dGeomID geom, int max_contacts, double mu, double kd) {
+  // A toe's friction is the ground's where it touches (a patch's or the floor's).
+  auto add_contacts = [&](dGeomID geom, dGeomID ground, int max_contacts, double mu, double kd) {
     dContactGeom cg[kMaxBodyContacts];
-    const int n = dCollide(geom, p.ground, max_contacts, cg, sizeof(dContactGeom));
+    const int n = dCollide(geom, ground, max_contacts, cg, sizeof(dContactGeom));
     for (int k = 0; k < n; ++k) {
       dContact c{};
       c.geom = cg[k];
       c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
-      c.surface.mu = mu;
+      c.surface.mu = mu < 0 ? terrain_.friction_at(cg[k].pos[0], ground_friction_) : mu;
       if (planar) {  // friction along x only: one constraint row fewer per contact
         c.surface.mode |= dContactMu2 | dContactFDir1;
         c.surface.mu2 = 0;
@@ -328,9 +411,13 @@ void Physics::step(const Model& model, const std::vector<double>& torque_nm, dou
     }
     return n;
   };
-  for (const Impl::Leg& L : p.legs) add_contacts(L.toe, 1, ground_friction_, L.toe_damping_nspm);
-  p.body_contact = add_contacts(p.torso_geom, kMaxBodyContacts, model.contact.body_friction,
-                                p.body_damping_nspm) > 0;
+  int body_contacts = 0;
+  for (const dGeomID ground : p.grounds) {
+    for (const Impl::Leg& L : p.legs) add_contacts(L.toe, ground, 1, -1, L.toe_damping_nspm);
+    body_contacts += add_contacts(p.torso_geom, ground, kMaxBodyContacts,
+                                  model.contact.body_friction, p.body_damping_nspm);
+  }
+  p.body_contact = body_contacts > 0;
 
   dWorldStep(p.world, dt);
   dJointGroupEmpty(p.contacts);

@@ -8,6 +8,7 @@
 
 #include "engine/model.h"
 #include "engine/state.h"
+#include "engine/terrain.h"
 
 namespace scout {
 
@@ -22,11 +23,14 @@ struct InitialPose {
 
 class Physics {
  public:
-  Physics(const Model& model, double ground_friction);
+  // `terrain`: the pieces on the floor (static geoms; patches set a contact's friction).
+  Physics(const Model& model, double ground_friction, const Terrain& terrain = Terrain());
   ~Physics();
   Physics(const Physics&) = delete;
   Physics& operator=(const Physics&) = delete;
 
+  // Throws ModelError when the pose puts a toe into the floor, or a toe or the body
+  // into a terrain piece (naming it).
   void place(const Model& model, const InitialPose& pose);
 
   // Reads body and leg kinematics (angles, lengths, rates, spring forces, contacts).
@@ -44,6 +48,7 @@ class Physics {
 
   void set_ground_friction(double friction) { ground_friction_ = friction; }
   double ground_friction() const { return ground_friction_; }
+  const Terrain& terrain() const { return terrain_; }
 
   // Poses for rendering or tests: body index 0 is the torso, then upper and lower
   // segments leg by leg. Position in m, rotation as a row-major 3x3 matrix.
@@ -55,9 +60,12 @@ class Physics {
   int body_count() const;
 
  private:
+  void check_start_clear(const Model& model) const;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
   double ground_friction_;
+  Terrain terrain_;
 };
 
 // Spring and damper force along the leg, N (compression positive).

@@ -173,14 +173,16 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
   UnisonRecorder unison(model);
   const FailureConfig failure_cfg = failure_config(sc, model);
   FailureState failure;
+  TerrainRecorder terrain(model, sc.sim.terrain, sim.config().control_dt_s);
   check_posture(sc.final_posture, model, sim.state());  // a misspelt leg fails before the run
 
   std::unique_ptr<OutputDir> out;
   std::unique_ptr<LogWriter> log;
   if (opt.write_files) {
     out = std::make_unique<OutputDir>(opt.out_dir);
-    log = std::make_unique<LogWriter>(out->partial("log.csv"), model);
-    write_text_file(out->partial("model.json"), model_json(model));  // for the replay page
+    log = std::make_unique<LogWriter>(out->partial("log.csv"), model, sc.sim.terrain);
+    write_text_file(out->partial("model.json"),
+                    model_json(model, sc.sim.terrain));  // the replay page
   }
   const long total_ticks = std::lround(sc.duration_s / sim.config().control_dt_s);
   const long log_every =
@@ -202,6 +204,7 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
       touchdowns.record(sim.last_tick(), cmd);
       unison.record(sim.last_tick());
       update_failure(model, failure_cfg, sim.config().control_dt_s, sim.state(), failure);
+      terrain.record(sim.state(), failure);
       if (log && k % log_every == 0) log->write(sim.last_tick(), cmd);
       if (opt.on_tick) opt.on_tick(sim);
       if ((k & 255) == 0) progress.update(sim.state().t_s, sc.duration_s);
@@ -253,6 +256,7 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
   summary.failure_detection = failure_cfg.detect;
   summary.pitch_limit_deg = failure_cfg.pitch_limit_deg;
   settle_crash_and_posture(sc, model, sim.state(), failure, summary);
+  summary.terrain = terrain.finish();
   if (const long n = Physics::solver_messages() - solver_messages_before)
     summary.notes.push_back("ODE reported " + std::to_string(n) +
                             " solver warning(s) (LCP internal error); usually harmless");

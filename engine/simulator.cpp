@@ -18,7 +18,8 @@ double toe_friction(const Model& model) { return model.legs.front().toe.friction
 Simulator::Simulator(const Model& model, const SimConfig& config)
     : model_(model),
       config_(config),
-      physics_(model, config.ground_friction >= 0 ? config.ground_friction : toe_friction(model)) {
+      physics_(model, config.ground_friction >= 0 ? config.ground_friction : toe_friction(model),
+               config.terrain) {
   const double ratio = config_.control_dt_s / config_.physics_dt_s;
   substeps_ = static_cast<int>(std::lround(ratio));
   if (!(config_.physics_dt_s > 0) || substeps_ < 1 || std::abs(ratio - substeps_) > 1e-9) {
@@ -82,16 +83,19 @@ void Simulator::tick(Controller& controller, Command& cmd) {
   after_step();
 }
 
-double Simulator::slip_friction() const {
+// The friction slip prevention assumes for a leg: the setting's, else the ground's
+// under its toe (a patch's where it stands on one: the robot is given the map).
+double Simulator::slip_friction(size_t leg) const {
   const NativeConfig& n = config_.native;
-  return n.slip_friction >= 0 ? n.slip_friction : physics_.ground_friction();
+  if (n.slip_friction >= 0) return n.slip_friction;
+  return physics_.terrain().friction_at(state_.legs[leg].toe_pos_m.x(), physics_.ground_friction());
 }
 
 void Simulator::apply_slip_prevention(const Command& cmd) {
   const NativeConfig& n = config_.native;
-  const double mu = slip_friction();
   const State& seen = view();
   for (size_t i = 0; i < model_.legs.size(); ++i) {
+    const double mu = slip_friction(i);
     LegState& leg = state_.legs[i];
     const LegState& sensed = seen.legs[i];
     double torque = cmd.torque_nm[i];

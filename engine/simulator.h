@@ -31,6 +31,7 @@ struct SimConfig {
   double ground_friction = -1;  // < 0: the model's toe friction
   NativeConfig native;
   InitialPose initial;
+  Terrain terrain;  // pieces on the floor (engine/terrain.h); empty: the flat floor
 };
 
 class Simulator {
@@ -60,7 +61,7 @@ class Simulator {
   void update_slip_detection();
   void sense_robot();
   bool backlash() const;
-  double slip_friction() const;
+  double slip_friction(size_t leg) const;
 
   const Model& model_;
   SimConfig config_;

@@ -11,6 +11,7 @@
 #include "engine/posture.h"
 #include "engine/slip_events.h"
 #include "engine/state.h"
+#include "engine/terrain_metrics.h"
 #include "engine/time_window.h"
 #include "engine/touchdown_metrics.h"
 #include "engine/turn_metrics.h"
@@ -80,6 +81,7 @@ struct Summary {
   TurnSummary turn;                               // heading, roll and the turn (3D models)
   UnisonSummary unison;            // legs in unison (a pronk): touchdown spreads, second half
   PostureResult posture;           // a sequence's final posture (when the scenario states one)
+  TerrainSummary terrain;          // obstacles crossed, slips on patches (scenarios with terrain)
   std::vector<std::string> notes;  // warnings worth a user's attention
 };
 

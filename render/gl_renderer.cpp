@@ -100,6 +100,7 @@ struct GlRenderer::Impl {
   Mesh box = unit_box(), cylinder = unit_cylinder(16), sphere = unit_sphere(14, 9);
   Mesh coarse_cylinder = unit_cylinder(10), coarse_sphere = unit_sphere(10, 6);  // shadows
   Mesh robot, shadow, helix;  // rebuilt every frame, storage reused
+  Mesh ground;                // the terrain's boxes, rebuilt every frame
 
   void make_current() {
     if (!OSMesaMakeCurrent(context, rgba.data(), GL_UNSIGNED_BYTE, width, height))
@@ -316,6 +317,8 @@ void GlRenderer::render(const Scene& scene, const Camera& camera, Image& out) {
   if (!camera.orthographic) p.draw_haze(horizon_px);
 
   p.build_robot(scene);
+  p.ground.clear();
+  for (const Shape& s : scene.terrain) append(p.box, s.transform, part_colour(s.part), p.ground);
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
 
@@ -347,6 +350,7 @@ void GlRenderer::render(const Scene& scene, const Camera& camera, Image& out) {
   glEnable(GL_DEPTH_TEST);
   glEnable(GL_LIGHTING);
   p.set_lights();
+  if (!p.ground.index.empty()) draw_mesh(p.ground, true);
   draw_mesh(p.robot, true);
   glDisable(GL_LIGHTING);
   glDisable(GL_DEPTH_TEST);

@@ -117,12 +117,37 @@ Colour part_colour(Part part) {
     case Part::collar: return {0.20f, 0.20f, 0.22f};
     case Part::lower_leg: return {0.80f, 0.81f, 0.84f};  // bright aluminium
     case Part::toe: return {0.07f, 0.07f, 0.07f};        // black rubber
+    case Part::terrain: return {0.62f, 0.50f, 0.36f};    // timber
+    case Part::patch: return {0.55f, 0.78f, 0.92f};      // ice blue: its own friction
   }
   return {1, 0, 1};
 }
 
+std::vector<Shape> terrain_shapes(const Terrain& terrain, double width_m) {
+  std::vector<Shape> out;
+  for (const TerrainBox& b : terrain.solids()) {
+    Shape s;
+    s.part = Part::terrain;
+    const Matrix3d rot = Eigen::AngleAxisd(b.angle_rad, Vector3d::UnitZ()).toRotationMatrix();
+    s.transform = placed({b.centre_x_m, b.centre_y_m, 0}, rot, {b.length_m, b.height_m, width_m});
+    out.push_back(s);
+  }
+  constexpr double kPatch_m = 0.004;  // m, a patch's slab above the ground it lies on
+  for (const TerrainPiece& p : terrain.pieces()) {
+    if (p.kind != TerrainKind::patch) continue;
+    const double y = terrain.height_m(p.x_m);
+    Shape s;
+    s.part = Part::patch;
+    s.transform = placed({p.x_m + p.length_m / 2, y + kPatch_m / 2 - 0.001, 0},
+                         Matrix3d::Identity(), {p.length_m, kPatch_m, width_m});
+    out.push_back(s);
+  }
+  return out;
+}
+
 Scene robot_scene(const Model& model, const Physics& physics) {
   Scene scene;
+  scene.terrain = terrain_shapes(physics.terrain(), 2.0);  // m: a track, not the physics' 20 m
   const Physics::BodyPose torso = physics.pose(0);
   const Matrix3d body_rot = rotation(torso);
   scene.body_m = torso.pos_m;

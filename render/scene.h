@@ -15,7 +15,7 @@ struct Colour {
   float r = 0, g = 0, b = 0;  // 0..1, linear
 };
 
-enum class Part { body, nose, hub, upper_leg, spring, collar, lower_leg, toe };
+enum class Part { body, nose, hub, upper_leg, spring, collar, lower_leg, toe, terrain, patch };
 
 // Base colour of each part: upper and lower legs contrast, the spring stands out.
 Colour part_colour(Part part);
@@ -47,13 +47,18 @@ struct LegView {
 };
 
 struct Scene {
-  std::vector<Shape> shapes;
+  std::vector<Shape> shapes;   // the robot (and its shadow)
+  std::vector<Shape> terrain;  // blocks, steps, slopes; patches as thin slabs (no shadow)
   std::vector<LegView> legs;
   Eigen::Vector3d body_m = Eigen::Vector3d::Zero();  // m, torso centre
 };
 
 // The robot as it stands in `physics`. A planar model's leg stands for a left-right
 // pair, so each is drawn twice, just outside the body's sides, as on the real robot.
+// The terrain the physics collides with goes into Scene::terrain.
 Scene robot_scene(const Model& model, const Physics& physics);
+
+// The terrain's solids and patches as boxes in the engine frame, `width_m` across.
+std::vector<Shape> terrain_shapes(const Terrain& terrain, double width_m);
 
 }  // namespace scout::render

@@ -10,12 +10,13 @@
 -- Start (open_loop_until_s > 0): until then the flight target is the fixed touchdown
 -- angle touchdown_<leg>_deg and the stance torque stance_torque_<leg>_nm, i.e. the
 -- open-loop bound C1 of §2.5.1, which starts from rest; the robot runs into C2 from it.
--- Jump (§2.5.5): from the first front lift-off after jump_at_s, one cycle (until the
--- next front lift-off) runs with the jump_* offsets and torques (C2,n-1).
+-- Jump (§2.5.5): from the first front lift-off after jump_at_s (or once the body is at
+-- jump_at_x_m, for an obstacle), one cycle (until the next front lift-off) runs with
+-- the jump_* offsets and torques (C2,n-1).
 --
 -- Parameters: offset_<leg>_m (a), k_x_s, desired_speed_mps, stance_mode,
 -- stance_torque_<leg>_nm, kp_speed_<leg>_nspm (N m per m/s), kp_nm_per_rad,
--- kd_nms_per_rad, sweep_limit_deg, stance_guess_s, jump_at_s (< 0: no jump),
+-- kd_nms_per_rad, sweep_limit_deg, stance_guess_s, jump_at_s (< 0: no jump), jump_at_x_m,
 -- jump_offset_<leg>_m, jump_torque_<leg>_nm, open_loop_until_s, touchdown_<leg>_deg.
 local servo = require("servo")
 local units = require("units")
@@ -42,13 +43,17 @@ local function keys_for(name)
   return k
 end
 
--- waiting -> armed (t >= jump_at_s) -> jumping (next front lift-off) -> done (the next).
+-- waiting -> armed (t >= jump_at_s, or x >= jump_at_x_m) -> jumping (next front
+-- lift-off) -> done (the next).
 local function update_jump(robot, p)
-  if p.jump_at_s == nil or p.jump_at_s < 0 then return false end
+  local by_time = p.jump_at_s ~= nil and p.jump_at_s >= 0
+  local by_place = p.jump_at_x_m ~= nil
+  if not by_time and not by_place then return false end
   local front = robot.legs.front
   local lift_off = jump.front_was_stance and not front.stance
   jump.front_was_stance = front.stance
-  if jump.state == "waiting" and robot.t_s >= p.jump_at_s then jump.state = "armed" end
+  local due = (by_time and robot.t_s >= p.jump_at_s) or (by_place and robot.x_m >= p.jump_at_x_m)
+  if jump.state == "waiting" and due then jump.state = "armed" end
   if lift_off then
     if jump.state == "armed" then jump.state = "jumping"
     elseif jump.state == "jumping" then jump.state = "done" end

@@ -27,6 +27,7 @@ const COLOUR = {
   cursor: "#e000e0",
   ground: "#c9c2b4",
   groundLine: "#8f8776",
+  patch: "#5aa9d6",  // a patch of its own friction
   origin: "#d03030",
   sky: "#dfe8ef",
   crash: "#555555",
@@ -62,10 +63,19 @@ const legs = model.legs.map((leg, i) => ({
 const is3d = !model.planar;
 
 // ---- the terrain: one place, a list of segments (x, z) along the run ----------------------
-// Today the flat floor; steps and slopes will add segments here.
+// The flat floor, or the outline model.json's "terrain" gives (blocks, steps, slopes),
+// with its friction patches.
+function terrainSegments() {
+  const x0 = Math.min(...sampled(col.x), 0) - 10, x1 = Math.max(...sampled(col.x), 0) + 10;
+  const line = model.terrain ? model.terrain.profile : [[x0, 0], [x1, 0]];
+  const out = [];
+  for (let k = 1; k < line.length; ++k)
+    out.push({ x0_m: line[k - 1][0], z0_m: line[k - 1][1], x1_m: line[k][0], z1_m: line[k][1] });
+  return out;
+}
 const terrain = {
-  segments: [{ x0_m: Math.min(...sampled(col.x), 0) - 10, z0_m: 0,
-               x1_m: Math.max(...sampled(col.x), 0) + 10, z1_m: 0 }],
+  segments: terrainSegments(),
+  patches: model.terrain ? model.terrain.patches : [],
   height(x_m) {
     for (const s of this.segments)
       if (x_m >= s.x0_m && x_m <= s.x1_m)

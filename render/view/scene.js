@@ -94,6 +94,9 @@ function drawGroundSide(ctx, w, h, project, s, cx) {
     polygon(ctx, [a, b, [b[0], h], [a[0], h]], COLOUR.ground);
     line(ctx, a, b, 2, COLOUR.groundLine);
   }
+  for (const p of terrain.patches)
+    line(ctx, project([p.x0_m, 0, terrain.height(p.x0_m)]), project([p.x1_m, 0, terrain.height(p.x1_m)]),
+         5, COLOUR.patch);
   ctx.fillStyle = "#5d574b";
   ctx.font = "11px sans-serif";
   const half_m = w / s / 2;

@@ -1,0 +1,183 @@
+// The terrain (engine/terrain.h): the ground's height as pieces stack, the distance
+// to it, the friction of patches, the solids ODE collides with, and the scenario
+// field `terrain` with its bad inputs, each refused naming the field.
+#include "engine/terrain.h"
+
+#include <gtest/gtest.h>
+
+#include "bindings/model_loader.h"
+#include "bindings/scenario_loader.h"
+#include "engine/error.h"
+#include "engine/runner.h"
+#include "tests/test_util.h"
+
+namespace scout {
+namespace {
+
+TerrainPiece block(double x, double length, double height) {
+  return {TerrainKind::block, x, length, height, 0};
+}
+TerrainPiece step(double x, double height) { return {TerrainKind::step, x, 0, height, 0}; }
+TerrainPiece slope(double x, double length, double rise) {
+  return {TerrainKind::slope, x, length, rise, 0};
+}
+TerrainPiece patch(double x, double length, double friction) {
+  return {TerrainKind::patch, x, length, 0, friction};
+}
+
+std::string refusal(const std::vector<TerrainPiece>& pieces) {
+  try {
+    Terrain t(pieces, "s.lua");
+  } catch (const ModelError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Terrain, PiecesStackIntoTheGroundsHeight) {
+  const Terrain t({block(1, 0.5, 0.1), step(2, 0.2), slope(3, 1, 0.3), block(3.5, 0.2, 0.05)},
+                  "s.lua");
+  EXPECT_EQ(t.height_m(0.5), 0);
+  EXPECT_DOUBLE_EQ(t.height_m(1.2), 0.1);
+  EXPECT_EQ(t.height_m(1.6), 0);  // the block ends at 1.5 m
+  EXPECT_DOUBLE_EQ(t.height_m(2.5), 0.2);
+  EXPECT_NEAR(t.height_m(3.25), 0.2 + 0.075, 1e-12);       // a quarter up the slope
+  EXPECT_NEAR(t.height_m(3.6), 0.2 + 0.18 + 0.05, 1e-12);  // a block on the slope
+  EXPECT_NEAR(t.height_m(10), 0.5, 1e-12);                 // the slope's level goes on
+}
+
+TEST(Terrain, ClearanceIsTheDistanceToTheSurfaceAndNegativeInside) {
+  const Terrain t({block(1, 0.5, 0.1)}, "s.lua");
+  EXPECT_NEAR(t.clearance_m(0.5, 0.3), 0.3, 1e-12);     // above the floor
+  EXPECT_NEAR(t.clearance_m(1.2, 0.3), 0.2, 1e-12);     // above the block's top
+  EXPECT_NEAR(t.clearance_m(0.95, 0.05), 0.05, 1e-12);  // beside its face (the floor as near)
+  EXPECT_NEAR(t.clearance_m(0.97, 0.08), 0.03, 1e-12);  // beside its face, nearer it
+  EXPECT_NEAR(t.clearance_m(0.95, 0.15), std::hypot(0.05, 0.05), 1e-12);  // its corner
+  EXPECT_NEAR(t.clearance_m(1.2, 0.07), -0.03, 1e-12);                    // inside
+  EXPECT_EQ(Terrain().clearance_m(3, 0.25), 0.25);  // the flat floor: the height itself
+}
+
+TEST(Terrain, PatchesSetTheFrictionWhereTheyLie) {
+  const Terrain t({patch(2, 1, 0.1), patch(3, 1, 0.8)}, "s.lua");
+  EXPECT_EQ(t.friction_at(1.99, 0.45), 0.45);
+  EXPECT_EQ(t.friction_at(2.5, 0.45), 0.1);
+  EXPECT_EQ(t.friction_at(3.0, 0.45), 0.8);  // patches meet: the later one from its start
+  EXPECT_EQ(t.friction_at(4.0, 0.45), 0.45);
+}
+
+TEST(Terrain, SolidsCoverTheGroundUnderTheSurface) {
+  const Terrain t({block(1, 0.5, 0.1), slope(2, 1, 0.2)}, "s.lua");
+  // Every point just under the surface is inside some solid (or under the floor).
+  for (double x = 0.0; x < 4; x += 0.01) {
+    const double y = t.height_m(x) - 0.005;
+    if (y < 0) continue;
+    bool inside = false;
+    for (const TerrainBox& b : t.solids()) {
+      const double c = std::cos(b.angle_rad), s = std::sin(b.angle_rad);
+      const double u = (x - b.centre_x_m) * c + (y - b.centre_y_m) * s;
+      const double v = -(x - b.centre_x_m) * s + (y - b.centre_y_m) * c;
+      inside |= std::abs(u) <= b.length_m / 2 && std::abs(v) <= b.height_m / 2;
+    }
+    EXPECT_TRUE(inside) << "x = " << x;
+  }
+}
+
+TEST(Terrain, BadPiecesAreRefusedNamingTheField) {
+  EXPECT_NE(refusal({block(1, -0.5, 0.1)}).find("s.lua: terrain[1].length_m"), std::string::npos);
+  EXPECT_NE(refusal({block(1, 0.5, -0.1)}).find("terrain[1].height_m"), std::string::npos);
+  EXPECT_NE(refusal({block(1, 0.5, NAN)}).find("terrain[1].height_m"), std::string::npos);
+  EXPECT_NE(refusal({block(INFINITY, 0.5, 0.1)}).find("terrain[1].x_m"), std::string::npos);
+  EXPECT_NE(refusal({patch(1, 1, -0.2)}).find("terrain[1].friction"), std::string::npos);
+  EXPECT_NE(refusal({slope(1, 1, 0)}).find("terrain[1].rise_m"), std::string::npos);
+  EXPECT_NE(refusal({slope(1, 0.1, 5)}).find("terrain[1].rise_m"), std::string::npos);  // 88 deg
+  const std::string overlap = refusal({patch(1, 1, 0.1), patch(1.5, 1, 0.2)});
+  EXPECT_NE(overlap.find("terrain[2] overlaps terrain[1]"), std::string::npos) << overlap;
+  const std::string below = refusal({step(1, -0.1)});
+  EXPECT_NE(below.find("terrain[1] takes the ground below the floor"), std::string::npos) << below;
+  EXPECT_EQ(refusal({step(1, 0.2), step(2, -0.2)}), "");  // up then down again: allowed
+}
+
+// ---- in a scenario ----------------------------------------------------------------------
+
+std::string scenario_with(const std::string& terrain, const std::string& extra = "") {
+  const std::string dir = test::temp_dir("terrain_scenario");
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/s.lua";
+  test::write_file(path, "return { model = '" + std::string(SCOUT_SOURCE_DIR) +
+                             "/models/scout2_planar.lua', controller = '" + SCOUT_SOURCE_DIR +
+                             "/scripts/stand.lua', duration_s = 1, params = { hip_deg = 0, "
+                             "kp_nm_per_rad = 40, kd_nms_per_rad = 1 }, " +
+                             extra + " terrain = " + terrain + " }\n");
+  return path;
+}
+
+std::string load_error(const std::string& terrain, const std::string& extra = "") {
+  try {
+    const Scenario sc = load_scenario(scenario_with(terrain, extra));
+    const Model model = load_model(sc.model_path, sc.model_path);
+    check_setup(sc, model);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Terrain, ScenarioFieldsAreCheckedByName) {
+  EXPECT_NE(
+      load_error("{ { kind = 'wall', x_m = 1 } }").find("must be block, step, slope or patch"),
+      std::string::npos);
+  EXPECT_NE(load_error("{ { kind = 'block', x_m = 1, height_m = 0.1 } }").find("length_m"),
+            std::string::npos);
+  EXPECT_NE(load_error("{ { kind = 'block', x_m = 1, length_m = 1, height_m = 0.1, hieght = 1 } }")
+                .find("hieght"),
+            std::string::npos);
+  EXPECT_NE(load_error("{ { kind = 'slope', x_m = 1, length_m = 1 } }").find("rise_m"),
+            std::string::npos);
+  EXPECT_NE(
+      load_error("{ { kind = 'patch', x_m = 2, end_x_m = 1, friction = 0.1 } }").find("end_x_m"),
+      std::string::npos);
+  // A slope given by its angle: tan(10 deg) x 2 m.
+  const Scenario sc =
+      load_scenario(scenario_with("{ { kind = 'slope', x_m = 1, end_x_m = 3, angle_deg = 10 } }"));
+  EXPECT_NEAR(sc.sim.terrain.height_m(5), 2 * std::tan(10 * M_PI / 180), 1e-12);
+}
+
+TEST(Terrain, TerrainOverlappingTheStartIsRefusedNamingThePiece) {
+  // The back toe stands at about x = -0.28 m: a block there holds it.
+  const std::string toe =
+      load_error("{ { kind = 'block', x_m = -0.4, length_m = 0.2, height_m = 0.1 } }",
+                 "initial = { height_m = 0.33 },");
+  EXPECT_NE(
+      toe.find("terrain[1] (a block from x = -0.4 m) overlaps the robot's start: the back toe"),
+      std::string::npos)
+      << toe;
+  // A tall block under the body, between the legs.
+  const std::string body =
+      load_error("{ { kind = 'block', x_m = -0.1, length_m = 0.2, height_m = 0.3 } }");
+  EXPECT_NE(body.find("overlaps the robot's start: the body is inside the ground"),
+            std::string::npos)
+      << body;
+  // Left out, the start height puts the toes 1 cm above the highest ground under them.
+  EXPECT_EQ(load_error("{ { kind = 'step', x_m = -2, height_m = 0.2 } }"), "");
+}
+
+// ---- in the physics ---------------------------------------------------------------------
+
+TEST(Terrain, TheRobotStandsOnAStepItStartsOver) {
+  // The planar robot dropped with its toes over a 10 cm step: it stands on it.
+  Scenario sc = load_scenario(
+      scenario_with("{ { kind = 'step', x_m = -1, height_m = 0.1 } }", "friction = 0.45,"));
+  sc.duration_s = 1.0;
+  const Model model = load_model(sc.model_path, sc.model_path);
+  const std::string dir = test::temp_dir("terrain_stand");
+  const Summary s = test::run(sc, dir);
+  EXPECT_TRUE(s.error.empty()) << s.error;
+  const test::Csv log = test::read_csv(dir + "/log.csv");
+  const std::vector<double>& last = log.rows.back();
+  EXPECT_NEAR(last[log.column("front_toe_height_m")], 0.0, 0.01);  // on the step, not in it
+  EXPECT_GT(last[log.column("z")], 0.1 + 0.2);
+  EXPECT_EQ(last[log.column("front_toe_contact")], 1);
+}
+
+}  // namespace
+}  // namespace scout
