@@ -43,6 +43,8 @@ add_library(scoutsim_engine STATIC
   engine/physics.cpp
   engine/terrain.cpp
   engine/terrain_metrics.cpp
+  engine/push.cpp
+  engine/push_recovery.cpp
   engine/simulator.cpp
   engine/gait_metrics.cpp
   engine/log_writer.cpp

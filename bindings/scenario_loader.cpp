@@ -108,6 +108,7 @@ void read_events(lua::Table t, Scenario& s) {
     if (at < 0) e.fail("t_s", "must not be negative");
     lua::Table set = e.table("set");
     for (const std::string& name : set.keys()) {
+      if (name.rfind("push.", 0) == 0) set.fail(name, "is not for events: push.t_s times the push");
       ScenarioEvent ev{at, name, read_value(set, name)};
       Scenario scratch = s;
       std::string error;
@@ -260,6 +261,7 @@ Scenario load_scenario(const std::string& path) {
   }
   if (root.has("events")) read_events(root.table("events"), s);
   if (root.has("terrain")) read_terrain(root.table("terrain"), s);
+  if (root.has("push")) read_settings(root.table("push"), "push.", s);
   if (root.has("final_posture")) read_final_posture(root.table("final_posture"), s.final_posture);
   s.description = root.text_or("description", "");
   s.figure = root.text_or("figure", "");

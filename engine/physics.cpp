@@ -425,6 +425,10 @@ void Physics::step(const Model& model, const std::vector<double>& torque_nm, dou
 
 long Physics::solver_messages() { return g_solver_messages.load(); }
 
+void Physics::add_body_force(const Eigen::Vector3d& f, const Eigen::Vector3d& point_m) {
+  dBodyAddForceAtRelPos(impl_->torso, f.x(), f.y(), f.z(), point_m.x(), point_m.y(), point_m.z());
+}
+
 double Physics::hip_rate_radps(int leg) const {
   return dJointGetHingeAngleRate(impl_->legs[leg].hip);
 }

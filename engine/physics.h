@@ -39,6 +39,10 @@ class Physics {
   // One physics step of dt_s with the given hip torques (N m per leg).
   void step(const Model& model, const std::vector<double>& hip_torque_nm, double dt_s);
 
+  // Adds a force (N, world frame) at a point of the body (m, body frame) for the next
+  // step() only: ODE clears forces after every step.
+  void add_body_force(const Eigen::Vector3d& force_n, const Eigen::Vector3d& point_m);
+
   // Hip rate of one leg right now, rad/s (cheaper than a full sense()).
   double hip_rate_radps(int leg) const;
   double hip_angle_rad(int leg) const;

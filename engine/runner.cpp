@@ -59,6 +59,7 @@ SimConfig sim_config(const Scenario& sc, const Model& model) {
 }  // namespace
 
 Simulator make_simulator(const Scenario& sc, const Model& model) {
+  check_push(sc.sim.push, sc.source);
   try {
     return Simulator(model, sim_config(sc, model));
   } catch (const ModelError& e) {  // the pose or a setting does not fit this model
@@ -174,6 +175,7 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
   const FailureConfig failure_cfg = failure_config(sc, model);
   FailureState failure;
   TerrainRecorder terrain(model, sc.sim.terrain, sim.config().control_dt_s);
+  PushRecorder push(sc.sim.push, sc.sim.physics_dt_s);
   check_posture(sc.final_posture, model, sim.state());  // a misspelt leg fails before the run
 
   std::unique_ptr<OutputDir> out;
@@ -205,6 +207,7 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
       unison.record(sim.last_tick());
       update_failure(model, failure_cfg, sim.config().control_dt_s, sim.state(), failure);
       terrain.record(sim.state(), failure);
+      push.record(sim.state());
       if (log && k % log_every == 0) log->write(sim.last_tick(), cmd);
       if (opt.on_tick) opt.on_tick(sim);
       if ((k & 255) == 0) progress.update(sim.state().t_s, sc.duration_s);
@@ -257,6 +260,7 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
   summary.pitch_limit_deg = failure_cfg.pitch_limit_deg;
   settle_crash_and_posture(sc, model, sim.state(), failure, summary);
   summary.terrain = terrain.finish();
+  summary.push = push.finish(failure);
   if (const long n = Physics::solver_messages() - solver_messages_before)
     summary.notes.push_back("ODE reported " + std::to_string(n) +
                             " solver warning(s) (LCP internal error); usually harmless");

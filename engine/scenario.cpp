@@ -55,7 +55,8 @@ bool set_native_value(NativeConfig& n, const std::string& name, const ParamValue
 bool set_scenario_value(Scenario& s, const std::string& name, const ParamValue& v,
                         std::string& error) {
   if (const Setting* st = find_setting(name)) return apply_setting(*st, s, v, error);
-  if (name.rfind("native.", 0) == 0 || name.rfind("failure.", 0) == 0) {
+  if (name.rfind("native.", 0) == 0 || name.rfind("failure.", 0) == 0 ||
+      name.rfind("push.", 0) == 0) {
     error = "unknown setting '" + name + "'";
     return false;
   }

@@ -161,6 +161,11 @@ void Simulator::advance_physics() {
                        : t;
       applied_sum[i] += torque[i];
     }
+    if (config_.push.given()) {
+      const Eigen::Vector3d f = push_force_n(config_.push, state_.t_s + k * dt, dt);
+      if (f.squaredNorm() > 0)
+        physics_.add_body_force(f, {config_.push.forward_m, config_.push.up_m, 0});
+    }
     physics_.step(model_, torque, dt);
     if (lash)
       for (size_t i = 0; i < n_legs; ++i)

@@ -7,6 +7,7 @@
 #include "engine/controller.h"
 #include "engine/model.h"
 #include "engine/physics.h"
+#include "engine/push.h"
 #include "engine/sensors.h"
 #include "engine/slip_detect.h"
 #include "engine/state.h"
@@ -32,6 +33,7 @@ struct SimConfig {
   NativeConfig native;
   InitialPose initial;
   Terrain terrain;  // pieces on the floor (engine/terrain.h); empty: the flat floor
+  Push push;        // a push on the body (engine/push.h); t_s < 0: none
 };
 
 class Simulator {

@@ -230,7 +230,7 @@ std::string summary_json(const Summary& s) {
     << ",\n";
   o << "  \"interrupted\": " << (s.interrupted ? "true" : "false") << ",\n";
   o << turn_json(s.turn) << posture_json(s.posture) << touchdown_json(s.touchdown_angles)
-    << unison_json(s.unison) << terrain_json(s.terrain);
+    << unison_json(s.unison) << terrain_json(s.terrain) << push_json(s.push);
   o << "  \"touchdowns\": {";
   for (size_t i = 0; i < s.legs.size(); ++i)
     o << (i ? ", " : "") << json_string(s.legs[i].name) << ": " << s.legs[i].touchdowns;
@@ -273,7 +273,8 @@ std::string summary_paragraph(const Summary& s, const std::string& out_dir) {
   o << " Touchdowns:";
   for (const LegSummary& l : s.legs) o << " " << l.name << " " << l.touchdowns;
   o << ".";
-  o << turn_sentence(s.turn) << posture_sentence(s.posture) << terrain_sentence(s.terrain);
+  o << turn_sentence(s.turn) << posture_sentence(s.posture) << terrain_sentence(s.terrain)
+    << push_sentence(s.push);
   if (s.crashed) {
     std::snprintf(buf, sizeof buf, " CRASHED at t = %.3f s: %s.", s.crash_time_s,
                   s.crash_reason.c_str());

@@ -9,6 +9,7 @@
 #include "engine/gait_metrics.h"
 #include "engine/model.h"
 #include "engine/posture.h"
+#include "engine/push_recovery.h"
 #include "engine/slip_events.h"
 #include "engine/state.h"
 #include "engine/terrain_metrics.h"
@@ -82,6 +83,7 @@ struct Summary {
   UnisonSummary unison;            // legs in unison (a pronk): touchdown spreads, second half
   PostureResult posture;           // a sequence's final posture (when the scenario states one)
   TerrainSummary terrain;          // obstacles crossed, slips on patches (scenarios with terrain)
+  PushSummary push;                // whether the gait recovered from its push (scenarios with one)
   std::vector<std::string> notes;  // warnings worth a user's attention
 };
 
