@@ -179,5 +179,25 @@ TEST(Terrain, TheRobotStandsOnAStepItStartsOver) {
   EXPECT_EQ(last[log.column("front_toe_contact")], 1);
 }
 
+TEST(Terrain, TheThreeDModelStandsAcrossAStepEdgeWithEveryToeOnItsOwnGround) {
+  // Scout II on four legs over a 6 cm step at x = 0: front toes on it, back toes on the
+  // floor, all four toes on the ground at the end (the step spans the width).
+  Scenario sc = load_scenario("examples/drop_3d.lua");
+  sc.duration_s = 1.5;
+  sc.sim.initial.height_m = -1;  // the toes 1 cm above the highest ground under them
+  sc.sim.terrain = Terrain({step(0, 0.06)}, "drop");
+  const std::string dir = test::temp_dir("terrain_3d");
+  const Summary s = test::run(sc, dir);
+  EXPECT_TRUE(s.error.empty()) << s.error;
+  EXPECT_FALSE(s.crashed) << s.crash_reason;
+  const test::Csv log = test::read_csv(dir + "/log.csv");
+  const std::vector<double>& last = log.rows.back();
+  for (const char* leg : {"front_left", "front_right", "back_left", "back_right"}) {
+    EXPECT_EQ(last[log.column(std::string(leg) + "_toe_contact")], 1) << leg;
+    EXPECT_NEAR(last[log.column(std::string(leg) + "_toe_height_m")], 0.0, 0.01) << leg;
+  }
+  EXPECT_GT(last[log.column("pitch_deg")], 3);  // nose up: the front stands 6 cm higher
+}
+
 }  // namespace
 }  // namespace scout
