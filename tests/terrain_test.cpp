@@ -179,6 +179,30 @@ TEST(Terrain, TheRobotStandsOnAStepItStartsOver) {
   EXPECT_EQ(last[log.column("front_toe_contact")], 1);
 }
 
+TEST(Terrain, C1RunsUpAThreeDegreeSlopeWithItsToesOnIt) {
+  // The open-loop bound C1 up 3 deg from x = 2 to 5 m (a 0.157 m rise), then on at
+  // that level: it does not fail, and its stance toes stand on the slope, not in it.
+  Scenario sc = load_scenario("examples/bound_open_loop.lua");
+  sc.duration_s = 8;
+  sc.sim.terrain = Terrain({slope(2, 3, 3 * std::tan(3 * M_PI / 180))}, "slope");
+  const std::string dir = test::temp_dir("terrain_slope");
+  const Summary s = test::run(sc, dir);
+  EXPECT_FALSE(s.crashed) << s.crash_reason;
+  ASSERT_EQ(s.terrain.obstacles.size(), 1u);
+  EXPECT_TRUE(s.terrain.obstacles[0].crossed);
+  const test::Csv log = test::read_csv(dir + "/log.csv");
+  const size_t x = log.column("x"), contact = log.column("front_toe_contact"),
+               height = log.column("front_toe_height_m");
+  int on_slope = 0;
+  for (const std::vector<double>& row : log.rows) {
+    if (row[contact] != 1 || row[x] < 3 || row[x] > 4.5) continue;
+    ++on_slope;
+    EXPECT_NEAR(row[height], 0, 0.005);
+  }
+  EXPECT_GT(on_slope, 300);                                   // ms of front stance on the slope
+  EXPECT_GT(log.rows.back()[log.column("z")], 0.157 + 0.25);  // up on the new level
+}
+
 TEST(Terrain, TheThreeDModelStandsAcrossAStepEdgeWithEveryToeOnItsOwnGround) {
   // Scout II on four legs over a 6 cm step at x = 0: front toes on it, back toes on the
   // floor, all four toes on the ground at the end (the step spans the width).
