@@ -7,8 +7,13 @@
 namespace scout {
 
 void check_push(const Push& p, const std::string& source) {
-  if (!p.given()) return;
   const bool force = p.force_n > 0, impulse = p.impulse_ns > 0;
+  if (!p.given()) {
+    if (force || impulse)  // --set push.force_n on a scenario without a push
+      throw ModelError(source + ": " + (force ? "push.force_n" : "push.impulse_ns") +
+                       " is set but push.t_s is not: say when the push starts");
+    return;
+  }
   if (force == impulse)
     throw ModelError(source + ": push needs push.force_n or push.impulse_ns above 0, not " +
                      (force ? "both" : "neither"));

@@ -25,7 +25,8 @@ struct Push {
 };
 
 // Throws ModelError naming the field when the push cannot be applied as given
-// (force and impulse both or neither, a force without a duration).
+// (force and impulse both or neither, a force without a duration, a force or an
+// impulse without push.t_s).
 void check_push(const Push& push, const std::string& source);
 
 // s, when the push has ended (its single step for an impulse).

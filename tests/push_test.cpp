@@ -55,6 +55,12 @@ TEST(Push, APushNeedsAForceOrAnImpulseNotBoth) {
   }
   p.impulse_ns = 0;
   EXPECT_NO_THROW(check_push(p, "s.lua"));
+  p.t_s = -1;  // a force with no time: it would silently do nothing
+  EXPECT_THROW(check_push(p, "s.lua"), ModelError);
+  const test::CliResult r =
+      test::scoutsim("check examples/bound_open_loop.lua --set push.force_n=50");
+  EXPECT_NE(r.code, 0) << r.out;
+  EXPECT_TRUE(test::has(r, "push.force_n is set but push.t_s is not")) << r.out;
 }
 
 TEST(Push, NonFiniteValuesAreRefusedNamingTheField) {
