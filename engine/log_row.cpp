@@ -29,10 +29,10 @@ std::vector<std::string> log_columns(const Model& model, LogColumns groups,
   return cols;
 }
 
-void append_log_row(const State& s, LogColumns groups, const Command& cmd,
+void append_log_row(const State& s, const Model& model, LogColumns groups, const Command& cmd,
                     const std::vector<std::string>& channels, std::vector<double>& row) {
   DoubleSink sink{row};
-  visit_log_row(s, groups, sink);
+  visit_log_row(s, model, groups, sink);
   for (const std::string& name : channels) {
     double v = NAN;
     for (const auto& ch : cmd.channels)

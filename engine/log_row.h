@@ -25,7 +25,7 @@ std::vector<std::string> log_columns(const Model& model, LogColumns groups,
 
 // Appends one row's values to `row` in the order of log_columns (integers as doubles;
 // a channel the command lacks is NaN, as in log.csv).
-void append_log_row(const State& state, LogColumns groups, const Command& cmd,
+void append_log_row(const State& state, const Model& model, LogColumns groups, const Command& cmd,
                     const std::vector<std::string>& channels, std::vector<double>& row);
 
 }  // namespace scout

@@ -42,6 +42,8 @@ std::vector<std::string> LogWriter::state_columns(const Model& model, LogColumns
     if (columns.sensed)
       for (const char* c : kLegSensedColumns) cols.push_back(leg.name + "_" + c);
   }
+  if (columns.toe_heights())
+    for (const LegModel& leg : model.legs) cols.push_back(leg.name + "_toe_height_m");
   return cols;
 }
 
@@ -183,7 +185,7 @@ void LogWriter::write(const State& s, const Command& cmd) {
   if (!header_done_) header(cmd);
   char* const row = pending_.get() + pending_bytes_;  // room for a row: see header()
   TextSink text{row};
-  visit_log_row(s, columns_, text);
+  visit_log_row(s, model_, columns_, text);
   char* p = text.p;
   for (size_t c = 0; c < channels_.size(); ++c) p = put(p, channel_value(cmd, c));
   note_dropped(cmd);

@@ -1,6 +1,7 @@
 // log.csv: a header row, then one row per logged control tick. Columns are in the
 // log frame (x forward, y left, z up, SI units; angles in degrees as the thesis
-// plots them). Per leg `<leg>_...`; controller channels `ctl_<name>`.
+// plots them). Per leg `<leg>_...`; with terrain, `<leg>_toe_height_m` per leg
+// after them; controller channels `ctl_<name>`.
 #pragma once
 
 #include <cmath>
@@ -12,6 +13,7 @@
 #include "engine/controller.h"
 #include "engine/model.h"
 #include "engine/state.h"
+#include "engine/terrain.h"
 
 namespace scout {
 
@@ -21,6 +23,10 @@ namespace scout {
 struct LogColumns {
   bool detectors = true;  // the slip detectors' internals (docs/sensors.md)
   bool sensed = true;     // what the modelled sensors read
+  // With terrain (non-null, not empty), each toe's height above the local ground:
+  // `<leg>_toe_height_m`. The terrain must outlive the log.
+  const Terrain* terrain = nullptr;
+  bool toe_heights() const { return terrain && !terrain->empty(); }
 };
 
 // Visits a row's values in log.csv's column order (LogWriter::state_columns):
@@ -28,7 +34,7 @@ struct LogColumns {
 // a flag. The one place that knows what each column holds: log.csv and the rows a
 // caller keeps in memory (engine/log_row.h) both come from it.
 template <class Sink>
-void visit_log_row(const State& s, LogColumns columns, Sink& sink) {
+void visit_log_row(const State& s, const Model& model, LogColumns columns, Sink& sink) {
   constexpr double kDeg = 180.0 / M_PI;
   const BodyState& b = s.body;
   sink.number(s.t_s);
@@ -89,6 +95,10 @@ void visit_log_row(const State& s, LogColumns columns, Sink& sink) {
       sink.number(l.sensed_length_m);
     }
   }
+  if (columns.toe_heights())  // m, the toe's lowest point above the ground straight below
+    for (size_t i = 0; i < s.legs.size(); ++i)
+      sink.number(s.legs[i].toe_pos_m.y() - model.legs[i].toe.radius_m -
+                  columns.terrain->height_m(s.legs[i].toe_pos_m.x()));
 }
 
 class LogWriter {

@@ -8,6 +8,7 @@
 
 #include "engine/model.h"
 #include "engine/state.h"
+#include "engine/terrain.h"
 
 namespace scout {
 
@@ -40,13 +41,15 @@ struct MechanismDelta {
 
 class Physics {
  public:
-  Physics(const Model& model, double ground_friction);
+  // `terrain`: the pieces on the floor (static geoms; patches set a contact's friction).
+  Physics(const Model& model, double ground_friction, const Terrain& terrain = Terrain());
   ~Physics();
   Physics(const Physics&) = delete;
   Physics& operator=(const Physics&) = delete;
 
   // Puts every body where the pose says, with velocities that fit the joints. Throws
-  // ModelError for a toe deep in the ground or a compression beyond the leg's travel.
+  // ModelError for a toe deep in the ground, a compression beyond the leg's travel, or
+  // a toe or the body inside a terrain piece (naming it).
   void place(const Model& model, const InitialPose& pose);
 
   // Applies `delta` to the bodies where they are now (legs first, then the whole robot).
@@ -58,6 +61,10 @@ class Physics {
   // One physics step of dt_s with the given hip torques (N m per leg).
   void step(const Model& model, const std::vector<double>& hip_torque_nm, double dt_s);
 
+  // Adds a force (N, world frame) at a point of the body (m, body frame) for the next
+  // step() only: ODE clears forces after every step.
+  void add_body_force(const Eigen::Vector3d& force_n, const Eigen::Vector3d& point_m);
+
   // Hip rate of one leg right now, rad/s (cheaper than a full sense()).
   double hip_rate_radps(int leg) const;
   double hip_angle_rad(int leg) const;
@@ -67,6 +74,7 @@ class Physics {
 
   void set_ground_friction(double friction) { ground_friction_ = friction; }
   double ground_friction() const { return ground_friction_; }
+  const Terrain& terrain() const { return terrain_; }
 
   // Poses for rendering or tests: body index 0 is the torso, then upper and lower
   // segments leg by leg. Position in m, rotation as a row-major 3x3 matrix.
@@ -78,9 +86,12 @@ class Physics {
   int body_count() const;
 
  private:
+  void check_start_clear(const Model& model) const;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
   double ground_friction_;
+  Terrain terrain_;
 };
 
 // Spring and damper force along the leg, N (compression positive).

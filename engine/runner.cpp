@@ -69,6 +69,7 @@ void apply_event(const ScenarioEvent& e, Simulator& sim, Controller& controller)
 }
 
 Simulator make_simulator(const Scenario& sc, const Model& model) {
+  check_push(sc.sim.push, sc.source);
   try {
     return Simulator(model, sim_config(sc, model));
   } catch (const ModelError& e) {  // the pose or a setting does not fit this model
@@ -167,6 +168,7 @@ LogColumns log_columns_for(const Scenario& sc) {
   // Recovery acts only on a detection, so the detector method alone decides.
   c.detectors = sc.log_all || n.slip_detect.method != SlipMethod::off;
   c.sensed = sc.log_all || n.sensor_model;
+  c.terrain = &sc.sim.terrain;
   for (const ScenarioEvent& e : sc.events) {
     c.detectors |= e.name == "native.slip_detection";
     c.sensed |= e.name == "native.sensor_model";
@@ -194,6 +196,8 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
   UnisonRecorder unison(model);
   const FailureConfig failure_cfg = failure_config(sc, model);
   FailureState failure;
+  TerrainRecorder terrain(model, sc.sim.terrain, sim.config().control_dt_s);
+  PushRecorder push(sc.sim.push, sc.sim.physics_dt_s);
   check_posture(sc.final_posture, model, sim.state());  // a misspelt leg fails before the run
 
   std::unique_ptr<OutputDir> out;
@@ -201,7 +205,8 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
   if (opt.write_files) {
     out = std::make_unique<OutputDir>(opt.out_dir);
     log = std::make_unique<LogWriter>(out->partial("log.csv"), model, log_columns_for(sc));
-    write_text_file(out->partial("model.json"), model_json(model));  // for the replay page
+    write_text_file(out->partial("model.json"),
+                    model_json(model, sc.sim.terrain));  // the replay page
   }
   const long total_ticks = std::lround(sc.duration_s / sim.config().control_dt_s);
   const long log_every =
@@ -223,6 +228,8 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
       touchdowns.record(sim.last_tick(), cmd);
       unison.record(sim.last_tick());
       update_failure(model, failure_cfg, sim.config().control_dt_s, sim.state(), failure);
+      terrain.record(sim.state(), failure);
+      push.record(sim.state());
       if (k % log_every == 0) {
         if (log) log->write(sim.last_tick(), cmd);
         if (opt.on_log) opt.on_log(sim.last_tick(), cmd);
@@ -277,6 +284,8 @@ Summary run_scenario(const Scenario& sc, const Model& model, Controller& user_co
   summary.failure_detection = failure_cfg.detect;
   summary.pitch_limit_deg = failure_cfg.pitch_limit_deg;
   settle_crash_and_posture(sc, model, sim.state(), failure, summary);
+  summary.terrain = terrain.finish();
+  summary.push = push.finish(failure);
   if (const long n = Physics::solver_messages() - solver_messages_before)
     summary.notes.push_back("ODE reported " + std::to_string(n) +
                             " solver warning(s) (LCP internal error); usually harmless");

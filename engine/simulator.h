@@ -7,6 +7,7 @@
 #include "engine/controller.h"
 #include "engine/model.h"
 #include "engine/physics.h"
+#include "engine/push.h"
 #include "engine/sensors.h"
 #include "engine/slip_detect.h"
 #include "engine/state.h"
@@ -31,6 +32,8 @@ struct SimConfig {
   double ground_friction = -1;  // < 0: the model's toe friction
   NativeConfig native;
   InitialPose initial;
+  Terrain terrain;  // pieces on the floor (engine/terrain.h); empty: the flat floor
+  Push push;        // a push on the body (engine/push.h); t_s < 0: none
 };
 
 class Simulator {
@@ -64,7 +67,7 @@ class Simulator {
   void update_slip_detection();
   void sense_robot();
   bool backlash() const;
-  double slip_friction() const;
+  double slip_friction(size_t leg) const;
 
   const Model& model_;
   SimConfig config_;

@@ -37,7 +37,7 @@ MemoryLog run_keeping_log(Scenario sc, const std::string& dir) {
       m.columns = log_columns(model, groups, channels);
     }
     m.rows.emplace_back();
-    append_log_row(s, groups, cmd, channels, m.rows.back());
+    append_log_row(s, model, groups, cmd, channels, m.rows.back());
   };
   const Summary summary = run_scenario(sc, model, *controller, opt);
   EXPECT_EQ(summary.error, "");
@@ -76,9 +76,11 @@ TEST(LogRow, ChannelsAreSortedAndAMissingOneIsNaN) {
   EXPECT_EQ(channels, (std::vector<std::string>{"a", "b"}));
   Command later;
   later.channels = {{"b", 3}};
+  const Model model = load_model("models/scout2_planar.lua", "models/scout2_planar.lua");
   State s;
+  s.legs.resize(model.legs.size());
   std::vector<double> row;
-  append_log_row(s, LogColumns{}, later, channels, row);
+  append_log_row(s, model, LogColumns{}, later, channels, row);
   ASSERT_GE(row.size(), 2u);
   EXPECT_TRUE(std::isnan(row[row.size() - 2]));
   EXPECT_EQ(row.back(), 3);

@@ -82,7 +82,7 @@ void simulate(const std::string& path, const std::vector<std::string>& sets,
       channels = log_channels(cmd);
       o.columns = log_columns(r.model, groups, channels);
     }
-    append_log_row(s, groups, cmd, channels, o.values);
+    append_log_row(s, r.model, groups, cmd, channels, o.values);
   };
   if (check_signals)
     ro.on_tick = [&](const Simulator&) {
