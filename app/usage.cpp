@@ -7,7 +7,7 @@ const char* const kUsage =
     "\n"
     "commands:\n"
     "  run SCENARIO      run a scenario, write log.csv and summary.json\n"
-    "  bench SCENARIO    time a scenario without writing files\n"
+    "  bench SCENARIO    time a tick against the bare physics step, and the log\n"
     "  check SCENARIO    load the scenario, model and controller, run nothing\n"
     "  stance SCENARIO   compare one simulated stance with the analytic model\n"
     "  stability SCENARIO\n"
