@@ -25,15 +25,6 @@ struct SweepOptions {
   bool quiet = false, overwrite = false, help = false;
 };
 
-int whole_number(const std::string& flag, const std::string& v, long lo) {
-  char* end = nullptr;
-  const long n = std::strtol(v.c_str(), &end, 10);
-  if (v.empty() || *end || n < lo || n > 1000000000)
-    throw UsageError(flag + " needs a whole number >= " + std::to_string(lo) + " (got '" + v +
-                     "')");
-  return static_cast<int>(n);
-}
-
 SweepOptions parse_sweep(const std::vector<std::string>& args) {
   SweepOptions o;
   for (size_t i = 0; i < args.size(); ++i) {

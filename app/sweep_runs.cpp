@@ -163,6 +163,16 @@ void check_varied_values(const std::string& scenario, const std::vector<std::str
   }
 }
 
+int whole_number(const std::string& flag, const std::string& v, long lo, long hi) {
+  char* end = nullptr;
+  const long n = std::strtol(v.c_str(), &end, 10);
+  if (!v.empty() && !*end && n >= lo && n <= hi) return static_cast<int>(n);
+  const std::string range = hi == kNoUpperBound
+                                ? ">= " + std::to_string(lo)
+                                : "from " + std::to_string(lo) + " to " + std::to_string(hi);
+  throw UsageError(flag + " needs a whole number " + range + " (got '" + v + "')");
+}
+
 std::string run_id(size_t index, size_t count) {
   int width = 4;
   for (size_t n = 10000; n < count; n *= 10) ++width;

@@ -25,6 +25,12 @@ void check_varied_values(const std::string& scenario, const std::vector<std::str
 // "0007": run ids as wide as the largest (at least 4 digits).
 std::string run_id(size_t index, size_t count);
 
+// The value of a command-line flag that takes a whole number from lo to hi. Throws
+// UsageError naming the flag ("needs a whole number >= lo" when hi is kNoUpperBound).
+constexpr long kNoUpperBound = 1000000000;
+int whole_number(const std::string& flag, const std::string& value, long lo,
+                 long hi = kNoUpperBound);
+
 // The job of one run: `scoutsim run SCENARIO --quiet --out DIR/runs/ID --set ...`,
 // the common sets first, then the varied values.
 PoolJob run_job(const std::string& sweep_dir, const std::string& id, const std::string& scenario,

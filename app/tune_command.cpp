@@ -29,15 +29,6 @@ struct TuneOptions {
   bool quiet = false, overwrite = false, help = false;
 };
 
-int whole_number(const std::string& flag, const std::string& v, long lo) {
-  char* end = nullptr;
-  const long n = std::strtol(v.c_str(), &end, 10);
-  if (v.empty() || *end || n < lo || n > 100000)
-    throw UsageError(flag + " needs a whole number from " + std::to_string(lo) +
-                     " to 100000 (got '" + v + "')");
-  return static_cast<int>(n);
-}
-
 TuneOptions parse_tune(const std::vector<std::string>& args) {
   TuneOptions o;
   for (size_t i = 0; i < args.size(); ++i) {
@@ -65,13 +56,13 @@ TuneOptions parse_tune(const std::vector<std::string>& args) {
     else if (a == "--out")
       o.out_dir = value();
     else if (a == "--samples")
-      o.samples = whole_number("--samples", value(), 1);
+      o.samples = whole_number("--samples", value(), 1, 100000);
     else if (a == "--evals")
-      o.evals = whole_number("--evals", value(), 1);
+      o.evals = whole_number("--evals", value(), 1, 100000);
     else if (a == "--seed")
-      o.seed = whole_number("--seed", value(), 0);
+      o.seed = whole_number("--seed", value(), 0, 100000);
     else if (a == "--jobs")
-      o.jobs = whole_number("--jobs", value(), 1);
+      o.jobs = whole_number("--jobs", value(), 1, 100000);
     else if (a == "--quiet" || a == "-q")
       o.quiet = true;
     else if (a == "--overwrite")
