@@ -1,18 +1,22 @@
 #include "app/run_pool.h"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <sched.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstdint>
+#include <cstdio>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <sstream>
 #include <thread>
 
@@ -32,37 +36,23 @@ std::vector<char*> c_argv(std::vector<std::string>& argv) {
   return out;
 }
 
-// In the child after fork: default signal handling, then exec. Never returns.
-[[noreturn]] void exec_child(std::vector<std::string> argv) {
+// In the child after fork: the signal handling a new process starts with.
+void default_signals() {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   sigset_t none;
   sigemptyset(&none);
   sigprocmask(SIG_SETMASK, &none, nullptr);
+}
+
+// In the child after fork: default signal handling, then exec. Never returns.
+[[noreturn]] void exec_child(std::vector<std::string> argv) {
+  default_signals();
   std::vector<char*> args = c_argv(argv);
   execv(args[0], args.data());
   const std::string msg = "scoutsim: cannot start " + argv[0] + ": " + std::strerror(errno) + "\n";
   (void)!write(STDERR_FILENO, msg.data(), msg.size());
   _exit(127);
-}
-
-// Starts one run with stdout to /dev/null and stderr to `stderr_path`.
-pid_t start_run(const std::string& exe, const PoolJob& job, const std::string& stderr_path) {
-  std::vector<std::string> argv = {exe};
-  argv.insert(argv.end(), job.args.begin(), job.args.end());
-  const int err = ::open(stderr_path.c_str(), O_CREAT | O_TRUNC | O_WRONLY | O_CLOEXEC, 0644);
-  if (err < 0) throw OutputError("cannot write " + stderr_path + ": " + std::strerror(errno));
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int null = ::open("/dev/null", O_RDWR);
-    dup2(null, STDIN_FILENO);
-    dup2(null, STDOUT_FILENO);
-    dup2(err, STDERR_FILENO);
-    exec_child(argv);
-  }
-  ::close(err);
-  if (pid < 0) throw Error(std::string("cannot start a run: ") + std::strerror(errno));
-  return pid;
 }
 
 std::string read_and_remove(const std::string& path) {
@@ -72,26 +62,6 @@ std::string read_and_remove(const std::string& path) {
   in.close();
   std::remove(path.c_str());
   return ss.str();
-}
-
-// Ends the running children: SIGTERM (they write their outputs as they are), then
-// SIGKILL for any still there after 0.8 s.
-void end_children(std::map<pid_t, size_t>& running, const std::vector<std::string>& stderr_files) {
-  for (const auto& [pid, i] : running) kill(pid, SIGTERM);
-  const auto deadline = Clock::now() + std::chrono::milliseconds(800);
-  while (!running.empty()) {
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, WNOHANG);
-    if (pid > 0) {
-      std::remove(stderr_files[running[pid]].c_str());
-      running.erase(pid);
-      continue;
-    }
-    if (pid < 0 && errno == ECHILD) break;
-    if (Clock::now() > deadline)
-      for (const auto& [p, i] : running) kill(p, SIGKILL);
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
 }
 
 }  // namespace
@@ -115,61 +85,202 @@ int exit_code_of(int status) {
   return -1;
 }
 
-// SIGCHLD blocked while it lives, so that the pool sleeps until a child ends (or a
-// stop signal's handler runs) instead of polling.
-struct ChildSignalBlocked {
-  ChildSignalBlocked() {
-    sigset_t chld;
-    sigemptyset(&chld);
-    sigaddset(&chld, SIGCHLD);
-    sigprocmask(SIG_BLOCK, &chld, &previous);
-  }
-  ~ChildSignalBlocked() { sigprocmask(SIG_SETMASK, &previous, nullptr); }
-  // Waits up to `ms` for a child to end; a stop signal cuts it short (EINTR).
-  static void wait_for_child(long ms) {
-    sigset_t chld;
-    sigemptyset(&chld);
-    sigaddset(&chld, SIGCHLD);
-    const timespec timeout{0, ms * 1000000L};
-    sigtimedwait(&chld, nullptr, &timeout);
-  }
-  sigset_t previous;
+namespace {
+
+// ---- workers ------------------------------------------------------------------------
+//
+// Each worker is a child forked once that makes run after run in its copy of this
+// process: it reads a job's index from its command pipe, runs it with stdout to
+// /dev/null and stderr to the job's .stderr file, and writes back the index and the
+// exit code. A run that crashes ends only its worker: the parent reads the end of the
+// worker's result pipe, takes the job's exit code from the worker's wait status, and
+// starts another worker.
+
+struct Worker {
+  pid_t pid = -1;
+  int command_fd = -1;  // parent -> worker: job indices (uint32)
+  int result_fd = -1;   // worker -> parent: {index, exit code} (2 x int32)
+  long job = -1;        // the job under way, -1 when idle
 };
 
+bool read_all(int fd, void* data, size_t size) {
+  auto* p = static_cast<char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::read(fd, p, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    p += n;
+    size -= static_cast<size_t>(n);
+  }
+  return true;
+}
+
+bool write_all(int fd, const void* data, size_t size) {
+  const auto* p = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::write(fd, p, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    p += n;
+    size -= static_cast<size_t>(n);
+  }
+  return true;
+}
+
+// One run inside a worker; its exit code. Exceptions cannot leave a run made by
+// cli_main, but a worker must not die of one that does.
+int run_guarded(const InProcessRun& run, const std::vector<std::string>& args) {
+  try {
+    return run(args);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "scoutsim: %s\n", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "scoutsim: the run failed with an unknown error\n");
+  }
+  return 1;
+}
+
+[[noreturn]] void worker_main(const std::vector<PoolJob>& jobs,
+                              const std::vector<std::string>& stderr_files, const InProcessRun& run,
+                              int command_fd, int result_fd) {
+  default_signals();
+  const int null = ::open("/dev/null", O_RDWR);
+  dup2(null, STDIN_FILENO);
+  dup2(null, STDOUT_FILENO);
+  for (uint32_t i = 0; read_all(command_fd, &i, sizeof i) && i < jobs.size();) {
+    const int err = ::open(stderr_files[i].c_str(), O_CREAT | O_TRUNC | O_WRONLY, 0644);
+    if (err >= 0) {
+      dup2(err, STDERR_FILENO);
+      ::close(err);
+    }
+    const int32_t result[2] = {static_cast<int32_t>(i),
+                               err >= 0 ? run_guarded(run, jobs[i].args) : 126};
+    std::fflush(nullptr);
+    dup2(null, STDERR_FILENO);
+    if (!write_all(result_fd, result, sizeof result)) break;
+  }
+  _exit(0);
+}
+
+Worker start_worker(const std::vector<PoolJob>& jobs, const std::vector<std::string>& stderr_files,
+                    const InProcessRun& run, const std::vector<Worker>& others) {
+  int command[2], result[2];
+  if (pipe2(command, O_CLOEXEC) != 0)
+    throw Error(std::string("cannot make a pipe: ") + strerror(errno));
+  if (pipe2(result, O_CLOEXEC) != 0) {
+    ::close(command[0]);
+    ::close(command[1]);
+    throw Error(std::string("cannot make a pipe: ") + strerror(errno));
+  }
+  std::fflush(nullptr);  // or the worker would write the parent's buffered output again
+  const pid_t pid = fork();
+  if (pid == 0) {
+    // The other workers' pipes stay with the parent, or they would never see the end
+    // of their command pipe.
+    for (const Worker& w : others) {
+      ::close(w.command_fd);
+      ::close(w.result_fd);
+    }
+    ::close(command[1]);
+    ::close(result[0]);
+    worker_main(jobs, stderr_files, run, command[0], result[1]);
+  }
+  ::close(command[0]);
+  ::close(result[1]);
+  if (pid < 0) {
+    ::close(command[1]);
+    ::close(result[0]);
+    throw Error(std::string("cannot start a run: ") + std::strerror(errno));
+  }
+  return {pid, command[1], result[0], -1};
+}
+
+int wait_exit_code(pid_t pid) {
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return exit_code_of(status);
+}
+
+// Stop: SIGTERM to every worker (a run under way writes its outputs, as `scoutsim
+// run` does on SIGTERM, then its worker ends), SIGKILL for any still there after
+// 0.8 s. Their jobs get no sweep_run.json: a resumed sweep runs them again.
+void end_workers(std::vector<Worker>& workers, const std::vector<std::string>& stderr_files) {
+  for (const Worker& w : workers) kill(w.pid, SIGTERM);
+  const auto deadline = Clock::now() + std::chrono::milliseconds(800);
+  for (Worker& w : workers) {
+    int status = 0;
+    while (waitpid(w.pid, &status, WNOHANG) == 0) {
+      if (Clock::now() > deadline) kill(w.pid, SIGKILL);
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    ::close(w.command_fd);
+    ::close(w.result_fd);
+    if (w.job >= 0) std::remove(stderr_files[static_cast<size_t>(w.job)].c_str());
+  }
+  workers.clear();
+}
+
+}  // namespace
+
 bool run_pool(const std::vector<PoolJob>& jobs, const PoolOptions& o) {
-  const ChildSignalBlocked blocked;
-  const std::string exe = self_exe();
+  if (!o.in_process) throw Error("run_pool: no run function");
   std::vector<std::string> stderr_files;
   for (const PoolJob& j : jobs) stderr_files.push_back(j.dir + ".stderr");
-  std::map<pid_t, size_t> running;
-  size_t next = 0;
+  std::vector<Worker> workers;
+  size_t next = 0, done = 0;
   auto last_wait = Clock::now();
-  while (next < jobs.size() || !running.empty()) {
+  const auto finish = [&](long job, int code) {
+    const auto i = static_cast<size_t>(job);
+    std::filesystem::create_directories(jobs[i].dir);
+    write_run_status(jobs[i].dir, code, read_and_remove(stderr_files[i]));
+    ++done;
+    if (o.on_done) o.on_done(jobs[i], code);
+  };
+  while (done < jobs.size()) {
     if (o.stop_requested && o.stop_requested->load()) {
-      end_children(running, stderr_files);
+      end_workers(workers, stderr_files);
       return false;
     }
-    while (static_cast<int>(running.size()) < o.jobs && next < jobs.size()) {
+    const size_t wanted =
+        std::min<size_t>(static_cast<size_t>(std::max(1, o.jobs)), jobs.size() - done);
+    while (workers.size() < wanted)
+      workers.push_back(start_worker(jobs, stderr_files, o.in_process, workers));
+    for (Worker& w : workers) {
+      if (w.job >= 0 || next >= jobs.size()) continue;
       std::filesystem::create_directories(std::filesystem::path(jobs[next].dir).parent_path());
-      running[start_run(exe, jobs[next], stderr_files[next])] = next;
-      ++next;
+      const auto index = static_cast<uint32_t>(next);
+      if (write_all(w.command_fd, &index, sizeof index)) w.job = static_cast<long>(next++);
     }
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, WNOHANG);
-    if (pid > 0 && running.count(pid)) {
-      const size_t i = running[pid];
-      running.erase(pid);
-      const int code = exit_code_of(status);
-      std::filesystem::create_directories(jobs[i].dir);
-      write_run_status(jobs[i].dir, code, read_and_remove(stderr_files[i]));
-      if (o.on_done) o.on_done(jobs[i], code);
-      continue;
+    std::vector<pollfd> fds;
+    for (const Worker& w : workers) fds.push_back({w.result_fd, POLLIN, 0});
+    if (poll(fds.data(), fds.size(), 200) > 0) {  // a stop signal ends the wait (EINTR)
+      for (size_t k = workers.size(); k-- > 0;) {
+        if (!(fds[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+        Worker& w = workers[k];
+        int32_t result[2];
+        if (read_all(w.result_fd, result, sizeof result)) {
+          if (result[0] == w.job) finish(w.job, result[1]);
+          w.job = -1;
+          continue;
+        }
+        // The worker ended: a run that crashed (or a worker that could not take a job).
+        const int code = wait_exit_code(w.pid);
+        ::close(w.command_fd);
+        ::close(w.result_fd);
+        if (w.job >= 0 && !(o.stop_requested && o.stop_requested->load())) finish(w.job, code);
+        workers.erase(workers.begin() + static_cast<long>(k));
+      }
     }
-    ChildSignalBlocked::wait_for_child(200);
     if (o.on_wait && Clock::now() - last_wait > std::chrono::milliseconds(200)) {
       last_wait = Clock::now();
       o.on_wait();
     }
+  }
+  for (Worker& w : workers) {
+    ::close(w.command_fd);  // the worker reads the end and exits
+    ::close(w.result_fd);
+    wait_exit_code(w.pid);
   }
   return true;
 }

@@ -1,7 +1,7 @@
-// The local pool of a sweep or a tune: each run is a child process of this same
-// binary (`scoutsim run ... --quiet --out DIR/runs/NNNN`), up to `jobs` at once, so a
-// run that crashes, diverges or errors ends only itself. After each run its folder
-// gets sweep_run.json (exit code and stderr), last and atomically.
+// The local pool of a sweep or a tune: runs (`run ... --quiet --out DIR/runs/NNNN`)
+// are made by up to `jobs` worker processes forked from this one, so a run that
+// crashes, diverges or errors ends only itself (a crashed worker is replaced). After each run its
+// folder gets sweep_run.json (exit code and stderr), last and atomically.
 #pragma once
 
 #include <atomic>
@@ -17,14 +17,25 @@ struct PoolJob {
   std::vector<std::string> args;  // after the program: {"run", SCENARIO, ...}
 };
 
+// A run made inside a worker: `args` as after the program's name; returns the exit
+// code.
+using InProcessRun = std::function<int(const std::vector<std::string>& args)>;
+
 struct PoolOptions {
-  int jobs = 1;  // children at once
+  int jobs = 1;  // workers, so runs at once
+  // How a worker makes a run (sweep and tune pass cli_main). Workers are forked once
+  // and make run after run in their copy of this process: starting the program
+  // again for each run cost about 10 ms a run on a 2-core VM (exec, loading the
+  // libraries, page faults), kernel work that scaled 1.25x on 2 cores, so short runs
+  // gained less than 1.8x from a second core. A run's outputs are the same either way:
+  // the same code from the same arguments, with nothing kept between runs.
+  InProcessRun in_process;
   // Called in the parent as each run ends (after sweep_run.json is written).
   std::function<void(const PoolJob&, int exit_code)> on_done;
   // Called about every 0.2 s while runs are under way (progress lines).
   std::function<void()> on_wait;
-  // When it becomes true the running children are sent SIGTERM (SIGKILL after 0.8 s),
-  // no new one starts, and run_pool returns false. Their folders get no
+  // When it becomes true the workers are sent SIGTERM (SIGKILL after 0.8 s), no new
+  // run starts, and run_pool returns false. Their folders get no
   // sweep_run.json: a resumed sweep runs them again.
   const std::atomic<bool>* stop_requested = nullptr;
 };
@@ -35,8 +46,8 @@ std::string self_exe();
 // The number of cores this process may use (at least 1).
 int available_cores();
 
-// Runs every job; true when all ran, false when stopped. Throws Error when a child
-// cannot be started at all (fork fails).
+// Runs every job; true when all ran, false when stopped. Throws Error when a worker
+// cannot be started at all (fork or pipe fails), or `options.in_process` is empty.
 bool run_pool(const std::vector<PoolJob>& jobs, const PoolOptions& options);
 
 // Starts `argv` with stdout to a pipe; returns the pid and sets `stdout_fd`. Stderr

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "app/cli.h"
 #include "bindings/run_setup.h"
 #include "engine/json.h"
 
@@ -221,6 +222,7 @@ bool execute_runs(const std::vector<PoolJob>& jobs, ExecOptions& o) {
   po.stop_requested = o.stop_requested;
   po.on_done = [&](const PoolJob& j, int) { progress.run_done(j.id); };
   po.on_wait = [&] { progress.tick(); };
+  po.in_process = [](const std::vector<std::string>& args) { return cli_main(args); };
   return run_pool(jobs, po);
 }
 

@@ -18,6 +18,7 @@ add_custom_command(
 
 add_library(scoutsim_render STATIC
   camera.cpp
+  gl_library.cpp
   scene.cpp
   mesh.cpp
   gl_renderer.cpp
@@ -31,4 +32,15 @@ add_library(scoutsim_render STATIC
   ${_view_assets}
 )
 target_include_directories(scoutsim_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(scoutsim_render PUBLIC scoutsim_engine PRIVATE PkgConfig::OSMESA PkgConfig::PNG)
+# OSMesa is opened with dlopen when a frame is first drawn (gl_library.h), so only its
+# headers are used here; the soname to open is the one this build found.
+find_library(_osmesa_library NAMES OSMesa HINTS ${OSMESA_LIBRARY_DIRS} REQUIRED)
+get_filename_component(_osmesa_real ${_osmesa_library} REALPATH)
+get_filename_component(_osmesa_file ${_osmesa_real} NAME)
+string(REGEX MATCH "^lib[^.]+\\.so\\.[0-9]+" _osmesa_soname "${_osmesa_file}")
+if(NOT _osmesa_soname)
+  set(_osmesa_soname "libOSMesa.so.8")
+endif()
+target_include_directories(scoutsim_render PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_compile_definitions(scoutsim_render PRIVATE SCOUTSIM_OSMESA_SONAME="${_osmesa_soname}")
+target_link_libraries(scoutsim_render PUBLIC scoutsim_engine PRIVATE PkgConfig::PNG ${CMAKE_DL_LIBS})

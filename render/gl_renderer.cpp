@@ -1,14 +1,12 @@
 #include "render/gl_renderer.h"
 
-#include <GL/osmesa.h>
-// osmesa.h brings in GL/gl.h: legacy fixed-function OpenGL is all this needs.
-
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "engine/error.h"
+#include "render/gl_library.h"
 #include "render/mesh.h"
 
 namespace scout::render {
@@ -76,16 +74,16 @@ std::vector<std::vector<uint8_t>> ground_texture_levels() {
   return levels;
 }
 
-void draw_mesh(const Mesh& m, bool with_colour) {
-  glVertexPointer(3, GL_FLOAT, 0, m.xyz.data());
-  glNormalPointer(GL_FLOAT, 0, m.normal.data());
+void draw_mesh(const GlLibrary& gl, const Mesh& m, bool with_colour) {
+  gl.VertexPointer(3, GL_FLOAT, 0, m.xyz.data());
+  gl.NormalPointer(GL_FLOAT, 0, m.normal.data());
   if (with_colour) {
-    glEnableClientState(GL_COLOR_ARRAY);
-    glColorPointer(3, GL_UNSIGNED_BYTE, 0, m.rgb.data());
+    gl.EnableClientState(GL_COLOR_ARRAY);
+    gl.ColorPointer(3, GL_UNSIGNED_BYTE, 0, m.rgb.data());
   }
-  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(m.index.size()), GL_UNSIGNED_INT,
-                 m.index.data());
-  if (with_colour) glDisableClientState(GL_COLOR_ARRAY);
+  gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(m.index.size()), GL_UNSIGNED_INT,
+                  m.index.data());
+  if (with_colour) gl.DisableClientState(GL_COLOR_ARRAY);
 }
 
 }  // namespace
@@ -93,6 +91,7 @@ void draw_mesh(const Mesh& m, bool with_colour) {
 // ---- context ------------------------------------------------------------------------
 
 struct GlRenderer::Impl {
+  const GlLibrary& gl = gl_library();  // throws Error when libOSMesa is missing
   int width = 0, height = 0;
   OSMesaContext context = nullptr;
   std::vector<unsigned char> rgba;  // the framebuffer OSMesa draws into
@@ -103,24 +102,24 @@ struct GlRenderer::Impl {
   Mesh ground;                // the terrain's boxes, rebuilt every frame
 
   void make_current() {
-    if (!OSMesaMakeCurrent(context, rgba.data(), GL_UNSIGNED_BYTE, width, height))
+    if (!gl.OSMesaMakeCurrent(context, rgba.data(), GL_UNSIGNED_BYTE, width, height))
       throw Error("OSMesa: cannot make the offscreen context current");
-    OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 at the top, as PNG wants
+    gl.OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 at the top, as PNG wants
     if (ground_texture == 0) {
-      glGenTextures(1, &ground_texture);
-      glBindTexture(GL_TEXTURE_2D, ground_texture);
-      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      gl.GenTextures(1, &ground_texture);
+      gl.BindTexture(GL_TEXTURE_2D, ground_texture);
+      gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
       const auto levels = ground_texture_levels();
       for (size_t l = 0; l < levels.size(); ++l) {
         const int size = kTexels >> l;
-        glTexImage2D(GL_TEXTURE_2D, static_cast<GLint>(l), GL_RGB, size, size, 0, GL_RGB,
-                     GL_UNSIGNED_BYTE, levels[l].data());
+        gl.TexImage2D(GL_TEXTURE_2D, static_cast<GLint>(l), GL_RGB, size, size, 0, GL_RGB,
+                      GL_UNSIGNED_BYTE, levels[l].data());
       }
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-      glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+      gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
     }
   }
 
@@ -136,12 +135,12 @@ GlRenderer::GlRenderer(int width, int height) : impl_(std::make_unique<Impl>()) 
   impl_->width = width;
   impl_->height = height;
   impl_->rgba.assign(static_cast<size_t>(width) * height * 4, 0);
-  impl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  impl_->context = impl_->gl.OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (!impl_->context) throw Error("OSMesa: cannot create an offscreen OpenGL context");
 }
 
 GlRenderer::~GlRenderer() {
-  if (impl_->context) OSMesaDestroyContext(impl_->context);
+  if (impl_->context) impl_->gl.OSMesaDestroyContext(impl_->context);
 }
 
 int GlRenderer::width() const { return impl_->width; }
@@ -205,38 +204,38 @@ double horizon_row(const Camera& camera) {
 void GlRenderer::Impl::draw_sky(double horizon_px) const {
   if (horizon_px < 0) return;
   const double bottom = 1 - 2 * std::min(horizon_px + 2, static_cast<double>(height)) / height;
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glBegin(GL_QUADS);
-  glColor3fv(kSkyHorizon);
-  glVertex2d(-1, bottom);
-  glVertex2d(1, bottom);
-  glColor3fv(kSkyTop);
-  glVertex2d(1, 1);
-  glVertex2d(-1, 1);
-  glEnd();
+  gl.MatrixMode(GL_PROJECTION);
+  gl.LoadIdentity();
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.LoadIdentity();
+  gl.Begin(GL_QUADS);
+  gl.Color3fv(kSkyHorizon);
+  gl.Vertex2d(-1, bottom);
+  gl.Vertex2d(1, bottom);
+  gl.Color3fv(kSkyTop);
+  gl.Vertex2d(1, 1);
+  gl.Vertex2d(-1, 1);
+  gl.End();
 }
 
 void GlRenderer::Impl::draw_ground(const Camera& camera) const {
   const double cx = camera.target_m.x(), cz = camera.target_m.z();
   const double hz = camera.orthographic ? kTrackHalfWidth_m : kGroundHalf_m;
   const double x0 = cx - kGroundHalf_m, x1 = cx + kGroundHalf_m, z0 = cz - hz, z1 = cz + hz;
-  glEnable(GL_TEXTURE_2D);
-  glBindTexture(GL_TEXTURE_2D, ground_texture);
-  glBegin(GL_QUADS);  // texture coordinates in metres: the texture is 1 m square
-  glTexCoord2d(x0, z0), glVertex3d(x0, 0, z0);
-  glTexCoord2d(x0, z1), glVertex3d(x0, 0, z1);
-  glTexCoord2d(x1, z1), glVertex3d(x1, 0, z1);
-  glTexCoord2d(x1, z0), glVertex3d(x1, 0, z0);
-  glEnd();
-  glDisable(GL_TEXTURE_2D);
-  glColor3fv(kStartLine);
-  glBegin(GL_QUADS);
-  glVertex3d(-0.012, 0, z0), glVertex3d(-0.012, 0, z1);
-  glVertex3d(0.012, 0, z1), glVertex3d(0.012, 0, z0);
-  glEnd();
+  gl.Enable(GL_TEXTURE_2D);
+  gl.BindTexture(GL_TEXTURE_2D, ground_texture);
+  gl.Begin(GL_QUADS);  // texture coordinates in metres: the texture is 1 m square
+  gl.TexCoord2d(x0, z0), gl.Vertex3d(x0, 0, z0);
+  gl.TexCoord2d(x0, z1), gl.Vertex3d(x0, 0, z1);
+  gl.TexCoord2d(x1, z1), gl.Vertex3d(x1, 0, z1);
+  gl.TexCoord2d(x1, z0), gl.Vertex3d(x1, 0, z0);
+  gl.End();
+  gl.Disable(GL_TEXTURE_2D);
+  gl.Color3fv(kStartLine);
+  gl.Begin(GL_QUADS);
+  gl.Vertex3d(-0.012, 0, z0), gl.Vertex3d(-0.012, 0, z1);
+  gl.Vertex3d(0.012, 0, z1), gl.Vertex3d(0.012, 0, z0);
+  gl.End();
 }
 
 // Haze: the far ground fades into the sky's horizon colour over a band below the
@@ -246,27 +245,27 @@ void GlRenderer::Impl::draw_haze(double horizon_px) const {
   if (horizon_px < 0) return;
   const double band = 0.10 * height;
   auto ndc_y = [&](double row) { return 1 - 2 * row / height; };
-  glMatrixMode(GL_PROJECTION);
-  glPushMatrix();
-  glLoadIdentity();
-  glMatrixMode(GL_MODELVIEW);
-  glPushMatrix();
-  glLoadIdentity();
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glBegin(GL_QUADS);
-  glColor4f(kSkyHorizon[0], kSkyHorizon[1], kSkyHorizon[2], 0);
-  glVertex2d(-1, ndc_y(horizon_px + band));
-  glVertex2d(1, ndc_y(horizon_px + band));
-  glColor4f(kSkyHorizon[0], kSkyHorizon[1], kSkyHorizon[2], 1);
-  glVertex2d(1, ndc_y(horizon_px));
-  glVertex2d(-1, ndc_y(horizon_px));
-  glEnd();
-  glDisable(GL_BLEND);
-  glPopMatrix();
-  glMatrixMode(GL_PROJECTION);
-  glPopMatrix();
-  glMatrixMode(GL_MODELVIEW);
+  gl.MatrixMode(GL_PROJECTION);
+  gl.PushMatrix();
+  gl.LoadIdentity();
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.PushMatrix();
+  gl.LoadIdentity();
+  gl.Enable(GL_BLEND);
+  gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  gl.Begin(GL_QUADS);
+  gl.Color4f(kSkyHorizon[0], kSkyHorizon[1], kSkyHorizon[2], 0);
+  gl.Vertex2d(-1, ndc_y(horizon_px + band));
+  gl.Vertex2d(1, ndc_y(horizon_px + band));
+  gl.Color4f(kSkyHorizon[0], kSkyHorizon[1], kSkyHorizon[2], 1);
+  gl.Vertex2d(1, ndc_y(horizon_px));
+  gl.Vertex2d(-1, ndc_y(horizon_px));
+  gl.End();
+  gl.Disable(GL_BLEND);
+  gl.PopMatrix();
+  gl.MatrixMode(GL_PROJECTION);
+  gl.PopMatrix();
+  gl.MatrixMode(GL_MODELVIEW);
 }
 
 void GlRenderer::Impl::set_lights() const {
@@ -275,57 +274,58 @@ void GlRenderer::Impl::set_lights() const {
   const float fill[4] = {0.20f, 0.21f, 0.24f, 1};
   const float spec[4] = {0.25f, 0.25f, 0.25f, 1};
   const float none[4] = {0, 0, 0, 1};
-  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
-  glLightfv(GL_LIGHT0, GL_POSITION, kKeyDir);
-  glLightfv(GL_LIGHT0, GL_DIFFUSE, key);
-  glLightfv(GL_LIGHT0, GL_SPECULAR, spec);
-  glLightfv(GL_LIGHT0, GL_AMBIENT, none);
-  glLightfv(GL_LIGHT1, GL_POSITION, kFillDir);
-  glLightfv(GL_LIGHT1, GL_DIFFUSE, fill);
-  glLightfv(GL_LIGHT1, GL_SPECULAR, none);
-  glLightfv(GL_LIGHT1, GL_AMBIENT, none);
-  glEnable(GL_LIGHT0);
-  glEnable(GL_LIGHT1);
-  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
-  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 24);
-  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
-  glEnable(GL_COLOR_MATERIAL);
+  gl.LightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+  gl.Lightfv(GL_LIGHT0, GL_POSITION, kKeyDir);
+  gl.Lightfv(GL_LIGHT0, GL_DIFFUSE, key);
+  gl.Lightfv(GL_LIGHT0, GL_SPECULAR, spec);
+  gl.Lightfv(GL_LIGHT0, GL_AMBIENT, none);
+  gl.Lightfv(GL_LIGHT1, GL_POSITION, kFillDir);
+  gl.Lightfv(GL_LIGHT1, GL_DIFFUSE, fill);
+  gl.Lightfv(GL_LIGHT1, GL_SPECULAR, none);
+  gl.Lightfv(GL_LIGHT1, GL_AMBIENT, none);
+  gl.Enable(GL_LIGHT0);
+  gl.Enable(GL_LIGHT1);
+  gl.Materialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
+  gl.Materialf(GL_FRONT_AND_BACK, GL_SHININESS, 24);
+  gl.ColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+  gl.Enable(GL_COLOR_MATERIAL);
 }
 
 void GlRenderer::render(const Scene& scene, const Camera& camera, Image& out) {
   Impl& p = *impl_;
+  const GlLibrary& gl = p.gl;
   if (camera.width != p.width || camera.height != p.height)
     throw Error("camera size differs from the renderer's");
   p.make_current();
-  glViewport(0, 0, p.width, p.height);
-  glClearColor(kSkyHorizon[0], kSkyHorizon[1], kSkyHorizon[2], 1);
-  glClearStencil(0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_LIGHTING);
-  glDisable(GL_CULL_FACE);
-  glShadeModel(GL_SMOOTH);
+  gl.Viewport(0, 0, p.width, p.height);
+  gl.ClearColor(kSkyHorizon[0], kSkyHorizon[1], kSkyHorizon[2], 1);
+  gl.ClearStencil(0);
+  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  gl.Disable(GL_DEPTH_TEST);
+  gl.Disable(GL_LIGHTING);
+  gl.Disable(GL_CULL_FACE);
+  gl.ShadeModel(GL_SMOOTH);
   const double horizon_px = horizon_row(camera);
   p.draw_sky(horizon_px);
 
-  glMatrixMode(GL_PROJECTION);
+  gl.MatrixMode(GL_PROJECTION);
   const Eigen::Matrix4d proj = camera.projection(), view = camera.view();
-  glLoadMatrixd(proj.data());  // Eigen is column-major, as OpenGL
-  glMatrixMode(GL_MODELVIEW);
-  glLoadMatrixd(view.data());
+  gl.LoadMatrixd(proj.data());  // Eigen is column-major, as OpenGL
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.LoadMatrixd(view.data());
   p.draw_ground(camera);
   if (!camera.orthographic) p.draw_haze(horizon_px);
 
   p.build_robot(scene);
   p.ground.clear();
   for (const Shape& s : scene.terrain) append(p.box, s.transform, part_colour(s.part), p.ground);
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_NORMAL_ARRAY);
+  gl.EnableClientState(GL_VERTEX_ARRAY);
+  gl.EnableClientState(GL_NORMAL_ARRAY);
 
   // Closed meshes: only the faces towards the camera (or, flattened, towards the
   // light) need drawing.
-  glEnable(GL_CULL_FACE);
-  glCullFace(GL_BACK);
+  gl.Enable(GL_CULL_FACE);
+  gl.CullFace(GL_BACK);
   // Shadow: the robot flattened onto the ground along kShadowDir, blended once per
   // pixel (the stencil keeps overlapping parts from darkening twice).
   {
@@ -333,31 +333,31 @@ void GlRenderer::render(const Scene& scene, const Camera& camera, Image& out) {
     const Eigen::Vector4d plane(0, 1, 0, -0.001);
     const Eigen::Matrix4d flatten =
         plane.dot(light) * Eigen::Matrix4d::Identity() - light * plane.transpose();
-    glPushMatrix();
-    glMultMatrixd(flatten.data());
-    glEnable(GL_STENCIL_TEST);
-    glStencilFunc(GL_EQUAL, 0, 0xff);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    glColor4f(0, 0, 0, kShadowAlpha);
-    draw_mesh(p.shadow, false);
-    glDisable(GL_BLEND);
-    glDisable(GL_STENCIL_TEST);
-    glPopMatrix();
+    gl.PushMatrix();
+    gl.MultMatrixd(flatten.data());
+    gl.Enable(GL_STENCIL_TEST);
+    gl.StencilFunc(GL_EQUAL, 0, 0xff);
+    gl.StencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+    gl.Enable(GL_BLEND);
+    gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    gl.Color4f(0, 0, 0, kShadowAlpha);
+    draw_mesh(gl, p.shadow, false);
+    gl.Disable(GL_BLEND);
+    gl.Disable(GL_STENCIL_TEST);
+    gl.PopMatrix();
   }
 
-  glEnable(GL_DEPTH_TEST);
-  glEnable(GL_LIGHTING);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.Enable(GL_LIGHTING);
   p.set_lights();
-  if (!p.ground.index.empty()) draw_mesh(p.ground, true);
-  draw_mesh(p.robot, true);
-  glDisable(GL_LIGHTING);
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_CULL_FACE);
-  glDisableClientState(GL_VERTEX_ARRAY);
-  glDisableClientState(GL_NORMAL_ARRAY);
-  glFinish();
+  if (!p.ground.index.empty()) draw_mesh(gl, p.ground, true);
+  draw_mesh(gl, p.robot, true);
+  gl.Disable(GL_LIGHTING);
+  gl.Disable(GL_DEPTH_TEST);
+  gl.Disable(GL_CULL_FACE);
+  gl.DisableClientState(GL_VERTEX_ARRAY);
+  gl.DisableClientState(GL_NORMAL_ARRAY);
+  gl.Finish();
 
   out.width = p.width;
   out.height = p.height;

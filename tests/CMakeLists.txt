@@ -25,7 +25,7 @@ foreach(src ${_test_sources})
 endforeach()
 
 # The offscreen-frame, plot and view tests use the render library (PNG files, the page).
-foreach(name render plot plot_sweep log_table model_json view_page view_browser)
+foreach(name render gl_library plot plot_sweep log_table model_json view_page view_browser)
   if(TARGET ${name}_test)
     target_link_libraries(${name}_test PRIVATE scoutsim_render)
   endif()
@@ -72,4 +72,9 @@ if(SCOUTSIM_PYTHON)
   endforeach()
   # Each starts a LocalCluster of two worker processes: one at a time, on 2 cores.
   set_tests_properties(python.dask_runner python.sweep PROPERTIES RESOURCE_LOCK dask)
+endif()
+
+# The sweep's local pool lives with the command line (app/); its test links it alone.
+if(TARGET run_pool_test)
+  target_sources(run_pool_test PRIVATE ${PROJECT_SOURCE_DIR}/app/run_pool.cpp)
 endif()

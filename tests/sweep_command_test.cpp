@@ -87,6 +87,29 @@ TEST(SweepCommand, ARowPerRunInRunOrderWithFailedRunsAsRows) {
   EXPECT_TRUE(has(CliResult{0, read_file(dir + "/sweep.json")}, "\"angle_mode=leg,bogus\""));
 }
 
+// The pool's workers make run after run in one process: a run must not see what the
+// runs before it left behind. With one worker, the last run (after a run of other
+// values and two whose controller refused its mode) has the log of a run of its own.
+TEST(SweepCommand, AWorkerMakingRunAfterRunKeepsNothingBetweenThem) {
+  const std::string dir = test::temp_dir("sweep_worker");
+  const CliResult r = scoutsim(kBound + "--vary stance_torque_back_nm=-35,-40 " +
+                               "--vary angle_mode=bogus,leg --jobs 1 --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string one = test::temp_dir("sweep_worker_one");
+  ASSERT_EQ(scoutsim("run examples/bound_open_loop.lua --quiet --duration 0.3 --set "
+                     "stance_torque_back_nm=-40 --set angle_mode=leg --out " +
+                     one)
+                .code,
+            0);
+  const std::string direct = read_file(one + "/log.csv");
+  ASSERT_FALSE(direct.empty());
+  const std::string csv = read_file(dir + "/results.csv");
+  EXPECT_EQ(cell(csv, 1, "status"), "\"error\"");
+  EXPECT_EQ(cell(csv, 3, "status"), "\"error\"");
+  EXPECT_NE(read_file(dir + "/runs/0001/log.csv"), direct);
+  EXPECT_EQ(read_file(dir + "/runs/0003/log.csv"), direct);
+}
+
 TEST(SweepCommand, RerunningResumesAndGivesTheSameResults) {
   const std::string dir = test::temp_dir("sweep_resume");
   const std::string cmd = kBound + "--vary friction=0.4,0.5,0.6 --jobs 2 --out " + dir;

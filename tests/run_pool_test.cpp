@@ -1,0 +1,134 @@
+// The local pool's workers: every job runs once and gets its exit code, workers make
+// run after run, a run that crashes ends only itself (its worker is replaced), and a
+// stop leaves unfinished jobs without sweep_run.json.
+#include "app/run_pool.h"
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <set>
+#include <string>
+
+#include "engine/sweep_results.h"
+#include "tests/test_util.h"
+
+namespace scout {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<PoolJob> make_jobs(const std::string& root, int n) {
+  std::vector<PoolJob> jobs;
+  for (int i = 0; i < n; ++i) {
+    const std::string id = std::to_string(1000 + i).substr(1);
+    jobs.push_back({id, root + "/runs/" + id, {"job", std::to_string(i)}});
+  }
+  return jobs;
+}
+
+// A stand-in for a run: writes its worker's pid into its folder and says so on
+// stderr; job 3 crashes when asked to; the exit code is the job's number mod 3.
+int fake_run(const std::vector<std::string>& args, bool crash) {
+  const int i = std::stoi(args.at(1));
+  std::fprintf(stderr, "job %d here\n", i);
+  if (crash && i == 3) raise(SIGSEGV);
+  return i % 3;
+}
+
+std::string status_of(const PoolJob& j) { return test::read_file(j.dir + "/" + kRunStatusFile); }
+
+// sweep_run.json as write_run_status writes it, for stderr text of one line.
+std::string status_text(int code, const std::string& stderr_line) {
+  return "{\"exit_code\": " + std::to_string(code) + ", \"stderr\": \"" + stderr_line +
+         (stderr_line.empty() ? "" : "\\u000a") + "\"}\n";
+}
+
+TEST(RunPool, EveryJobOnceWithItsExitCodeAndStderrMadeByReusedWorkers) {
+  const std::string root = test::temp_dir("pool_codes");
+  const std::vector<PoolJob> jobs = make_jobs(root, 12);
+  PoolOptions o;
+  o.jobs = 2;
+  o.in_process = [](const std::vector<std::string>& args) {
+    const int i = std::stoi(args.at(1));
+    fs::create_directories(std::string(args.at(2)));
+    test::write_file(args.at(2) + "/pid", std::to_string(getpid()));
+    return fake_run(args, false) + (i == 5 ? 7 : 0);
+  };
+  std::vector<PoolJob> with_dirs = jobs;
+  for (PoolJob& j : with_dirs) j.args.push_back(j.dir);
+  int done = 0;
+  o.on_done = [&](const PoolJob&, int) { ++done; };
+  ASSERT_TRUE(run_pool(with_dirs, o));
+  EXPECT_EQ(done, 12);
+  std::set<std::string> pids;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    const int code = static_cast<int>(i % 3) + (i == 5 ? 7 : 0);
+    EXPECT_EQ(status_of(jobs[i]), status_text(code, "job " + std::to_string(i) + " here")) << i;
+    pids.insert(test::read_file(jobs[i].dir + "/pid"));
+    EXPECT_FALSE(fs::exists(jobs[i].dir + ".stderr"));
+  }
+  EXPECT_LE(pids.size(), 2u) << "a worker per core, each making run after run";
+  EXPECT_EQ(pids.count(std::to_string(getpid())), 0u) << "runs are made in workers";
+  fs::remove_all(root);
+}
+
+TEST(RunPool, ACrashEndsOnlyItsRunAndItsWorkerIsReplaced) {
+  const std::string root = test::temp_dir("pool_crash");
+  const std::vector<PoolJob> jobs = make_jobs(root, 8);
+  PoolOptions o;
+  o.jobs = 2;
+  o.in_process = [](const std::vector<std::string>& args) { return fake_run(args, true); };
+  ASSERT_TRUE(run_pool(jobs, o));
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    const int code = i == 3 ? 128 + SIGSEGV : static_cast<int>(i % 3);
+    EXPECT_EQ(status_of(jobs[i]), status_text(code, "job " + std::to_string(i) + " here")) << i;
+  }
+  fs::remove_all(root);
+}
+
+TEST(RunPool, AnExceptionLeavingARunIsItsErrorNotTheWorkersEnd) {
+  const std::string root = test::temp_dir("pool_throw");
+  const std::vector<PoolJob> jobs = make_jobs(root, 3);
+  PoolOptions o;
+  o.in_process = [](const std::vector<std::string>& args) -> int {
+    if (args.at(1) == "1") throw std::runtime_error("no such thing");
+    return 0;
+  };
+  ASSERT_TRUE(run_pool(jobs, o));
+  EXPECT_EQ(status_of(jobs[1]), status_text(1, "scoutsim: no such thing"));
+  EXPECT_EQ(status_of(jobs[2]), status_text(0, ""));
+  fs::remove_all(root);
+}
+
+TEST(RunPool, AStopEndsTheRunsUnderWayAndLeavesThemUnfinished) {
+  const std::string root = test::temp_dir("pool_stop");
+  const std::vector<PoolJob> jobs = make_jobs(root, 6);
+  std::atomic<bool> stop{false};
+  PoolOptions o;
+  o.jobs = 2;
+  o.stop_requested = &stop;
+  o.in_process = [](const std::vector<std::string>& args) {
+    if (args.at(1) != "0") pause();  // until the stop's SIGTERM
+    return 0;
+  };
+  o.on_done = [&](const PoolJob&, int) { stop = true; };
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(run_pool(jobs, o));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+  EXPECT_TRUE(run_finished(jobs[0].dir));
+  for (size_t i = 1; i < jobs.size(); ++i) {
+    EXPECT_FALSE(run_finished(jobs[i].dir)) << i;
+    EXPECT_FALSE(fs::exists(jobs[i].dir + ".stderr")) << i;
+  }
+  fs::remove_all(root);
+}
+
+TEST(RunPool, NoRunFunctionIsAnError) {
+  EXPECT_THROW(run_pool(make_jobs(test::temp_dir("pool_none"), 1), PoolOptions{}), Error);
+}
+
+}  // namespace
+}  // namespace scout
