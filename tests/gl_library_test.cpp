@@ -54,5 +54,27 @@ TEST(GlLibrary, ARunWithoutFramesNeverOpensOSMesa) {
   std::filesystem::remove_all(test::temp_dir("gl_library_frames"));
 }
 
+// With libOSMesa unreadable (an empty file bound over it in a mount namespace of the
+// test's own), --frames stops before the run with one line naming the library and the
+// package. Skipped where mount namespaces are not allowed (not root).
+TEST(GlLibrary, MissingOSMesaIsOneLineBeforeTheRun) {
+  const std::string lib = "/usr/lib/x86_64-linux-gnu/libOSMesa.so.8";
+  std::error_code ec;
+  const std::string real = std::filesystem::canonical(lib, ec).string();
+  if (ec) GTEST_SKIP() << lib << " is not there";
+  const std::string dir = test::temp_dir("gl_library_missing");
+  const test::CliResult r =
+      test::shell("unshare --mount sh -c 'mount --bind /dev/null " + real + " || exit 77; " +
+                  SCOUTSIM_BIN + " run examples/bound_open_loop.lua --duration 0.05 --frames " +
+                  dir + "/frames --out " + dir + "/run'");
+  if (r.code == 77 || test::has(r, "unshare:")) GTEST_SKIP() << "no mount namespace: " << r.out;
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_TRUE(test::has(r, "scoutsim: error: frames need OSMesa, which could not be loaded ("))
+      << r.out;
+  EXPECT_TRUE(test::has(r, "install it with: apt-get install libosmesa6")) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/run/log.csv"));
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace scout::render
