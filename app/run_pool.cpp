@@ -4,6 +4,7 @@
 #include <poll.h>
 #include <sched.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -142,8 +143,12 @@ int run_guarded(const InProcessRun& run, const std::vector<std::string>& args) {
 
 [[noreturn]] void worker_main(const std::vector<PoolJob>& jobs,
                               const std::vector<std::string>& stderr_files, const InProcessRun& run,
-                              int command_fd, int result_fd) {
+                              int command_fd, int result_fd, pid_t parent) {
   default_signals();
+  // A worker outlives no parent: if the sweep is killed outright, SIGTERM ends the run
+  // under way as it would end `scoutsim run` (outputs written), and the worker.
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (getppid() != parent) _exit(0);  // the parent died before prctl
   const int null = ::open("/dev/null", O_RDWR);
   dup2(null, STDIN_FILENO);
   dup2(null, STDOUT_FILENO);
@@ -173,6 +178,7 @@ Worker start_worker(const std::vector<PoolJob>& jobs, const std::vector<std::str
     throw Error(std::string("cannot make a pipe: ") + strerror(errno));
   }
   std::fflush(nullptr);  // or the worker would write the parent's buffered output again
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid == 0) {
     // The other workers' pipes stay with the parent, or they would never see the end
@@ -183,7 +189,7 @@ Worker start_worker(const std::vector<PoolJob>& jobs, const std::vector<std::str
     }
     ::close(command[1]);
     ::close(result[0]);
-    worker_main(jobs, stderr_files, run, command[0], result[1]);
+    worker_main(jobs, stderr_files, run, command[0], result[1], parent);
   }
   ::close(command[0]);
   ::close(result[1]);
@@ -237,6 +243,15 @@ bool run_pool(const std::vector<PoolJob>& jobs, const PoolOptions& o) {
     ++done;
     if (o.on_done) o.on_done(jobs[i], code);
   };
+  // An error in the parent (a sweep_run.json that cannot be written: a full disk)
+  // ends the workers before it leaves, as a stop does.
+  struct EndOnError {
+    std::vector<Worker>& workers;
+    const std::vector<std::string>& stderr_files;
+    ~EndOnError() {
+      if (std::uncaught_exceptions() > 0) end_workers(workers, stderr_files);
+    }
+  } end_on_error{workers, stderr_files};
   while (done < jobs.size()) {
     if (o.stop_requested && o.stop_requested->load()) {
       end_workers(workers, stderr_files);

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -123,6 +124,41 @@ TEST(RunPool, AStopEndsTheRunsUnderWayAndLeavesThemUnfinished) {
     EXPECT_FALSE(run_finished(jobs[i].dir)) << i;
     EXPECT_FALSE(fs::exists(jobs[i].dir + ".stderr")) << i;
   }
+  fs::remove_all(root);
+}
+
+// A sweep killed outright (SIGKILL, no chance to stop its workers) leaves no worker
+// behind: each gets SIGTERM when its parent dies, as `scoutsim run` on SIGTERM.
+TEST(RunPool, WorkersEndWhenTheSweepIsKilled) {
+  const std::string root = test::temp_dir("pool_killed");
+  fs::create_directories(root);
+  const std::string pid_file = root + "/worker_pid";
+  const pid_t sweep = fork();
+  if (sweep == 0) {
+    PoolOptions o;
+    o.in_process = [&](const std::vector<std::string>&) {
+      test::write_file(pid_file + ".tmp", std::to_string(getpid()));
+      fs::rename(pid_file + ".tmp", pid_file);
+      pause();
+      return 0;
+    };
+    run_pool(make_jobs(root, 1), o);
+    _exit(0);
+  }
+  for (int i = 0; i < 500 && !fs::exists(pid_file); ++i) usleep(10000);
+  ASSERT_TRUE(fs::exists(pid_file));
+  const pid_t worker = std::stoi(test::read_file(pid_file));
+  EXPECT_EQ(kill(worker, 0), 0) << "the worker runs";
+  kill(sweep, SIGKILL);
+  waitpid(sweep, nullptr, 0);
+  bool gone = false;
+  for (int i = 0; i < 300 && !gone; ++i) {  // the worker is reparented: poll, up to 3 s
+    gone = kill(worker, 0) != 0 ||
+           test::read_file("/proc/" + std::to_string(worker) + "/stat").find(") Z") !=
+               std::string::npos;
+    if (!gone) usleep(10000);
+  }
+  EXPECT_TRUE(gone) << "worker " << worker << " outlived its sweep";
   fs::remove_all(root);
 }
 
