@@ -447,7 +447,8 @@ void Physics::sense(const Model& model, State& state) const {
   b.vel_mps = to_eigen(dBodyGetLinearVel(p.torso));
   const Eigen::Matrix3d r = to_matrix(dBodyGetRotation(p.torso));
   const Eigen::Vector3d omega = to_eigen(dBodyGetAngularVel(p.torso));
-  // Body rotation = Ry(yaw) Rz(pitch) Rx(roll).
+  // Body rotation = Ry(yaw) Rz(pitch) Rx(-roll), z to the body's right: roll > 0 leans the
+  // body to its left (left side down), as a robot with shorter left legs stands.
   b.pitch_rad = std::asin(std::clamp(r(1, 0), -1.0, 1.0));
   b.yaw_rad = std::atan2(-r(2, 0), r(0, 0));
   b.roll_rad = std::atan2(r(1, 2), r(1, 1));

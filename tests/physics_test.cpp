@@ -80,6 +80,24 @@ TEST(Physics, StandingLegsCompressByWeightOverStiffness) {
   EXPECT_FALSE(sim.state().crashed);
 }
 
+// Roll's sign: standing on shorter left legs, the 3D body leans to its left, and
+// roll_rad says so with a positive angle (docs/controllers.md).
+TEST(Physics, RollIsPositiveLeaningLeft) {
+  Model m = load_model("models/scout2.lua", "models/scout2.lua");
+  for (LegModel& leg : m.legs)
+    if (leg.name.find("left") != std::string::npos) leg.spring.rest_length_m -= 0.06;
+  SimConfig cfg;
+  cfg.initial.height_m = 0.40;
+  ConstantTorque c;
+  c.torque_nm.assign(m.legs.size(), 0.0);
+  Simulator sim(m, cfg);
+  Command cmd;
+  for (int k = 0; k < 1500; ++k) sim.tick(c, cmd);
+  // Left hips 0.06 m lower across the 0.45 m body would be 7.7 deg; 6.9 deg measured.
+  EXPECT_GT(sim.state().body.roll_rad, 4.0 * M_PI / 180) << sim.state().body.roll_rad;
+  EXPECT_LT(sim.state().body.roll_rad, 12.0 * M_PI / 180) << sim.state().body.roll_rad;
+}
+
 TEST(Physics, FrictionIsACoefficientNotAForce) {
   // A standing robot (legs vertical) pushed by equal hip torques: the ground takes a
   // horizontal force tau/l = 10 / 0.31 = 32 N per leg against a normal force of about

@@ -47,7 +47,7 @@
 ---@field forward_mps number m/s, along the heading
 ---@field pitch_rad number rad, θ, nose up positive
 ---@field pitch_rate_radps number rad/s
----@field roll_rad number rad (3D models)
+---@field roll_rad number rad (3D models; > 0: leaning to the robot's left, left side down)
 ---@field yaw_rad number rad (3D models)
 ---@field yaw_rate_radps number rad/s (3D models)
 ---@field model string model name
