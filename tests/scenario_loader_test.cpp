@@ -227,6 +227,18 @@ TEST(ScenarioLoader, EventWithUnknownParameterNamesTheEventField) {
   EXPECT_NE(error.find("events[2].set.stance_torque_rear_nm"), std::string::npos) << error;
 }
 
+// A setting that acts only at the start (duration_s, failure.*, seed...) set by an
+// event would have reached the controller as a parameter and changed nothing.
+TEST(ScenarioLoader, EventSettingWhatOnlyTheStartSetsIsRefused) {
+  const std::string error = load_error("event_run_setting.lua");
+  EXPECT_NE(error.find("event_run_setting.lua"), std::string::npos) << error;
+  EXPECT_NE(error.find("events[2].set.duration_s"), std::string::npos) << error;
+  EXPECT_NE(error.find("cannot change during a run: an event sets native.*, friction or a "
+                       "controller parameter"),
+            std::string::npos)
+      << error;
+}
+
 TEST(ScenarioLoader, InitialHeightBelowTheGroundIsRefused) {
   const std::string error = load_error("negative_height.lua");
   EXPECT_NE(error.find("negative_height.lua"), std::string::npos) << error;
