@@ -184,6 +184,28 @@ TEST(Plot, SeveralRunsAreOverlaid) {
   EXPECT_FALSE(std::filesystem::exists(a + "/bad/pitch_speed.png"));
 }
 
+// With the sensor model on, a leg's hip column has a sensed twin
+// (<leg>_sensed_hip_deg): --channel hip_deg draws the legs' own columns, and
+// --channel sensed_hip_deg the sensed ones, each line named after its column.
+TEST(Plot, APerLegChannelTakesTheLegsOwnColumnsNotTheirSensedTwins) {
+  const std::string dir = short_run("examples/bound_open_loop_sensors.lua", 0.6, "plot_sensed");
+  const CliResult r = scoutsim("plot " + dir + " --channel hip_deg --channel sensed_hip_deg");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string manifest = test::read_file(dir + "/plots/plots.json");
+  auto lines_of = [&](const std::string& file) {
+    const size_t at = manifest.find("\"file\": \"" + file + "\"");
+    EXPECT_NE(at, std::string::npos) << file;
+    const size_t end = manifest.find("\"file\":", at + 1);
+    return at == std::string::npos ? "" : manifest.substr(at, end - at);
+  };
+  const std::string own = lines_of("channel_hip_deg.png");
+  EXPECT_TRUE(has(own, "\"front_hip_deg\"") && has(own, "\"back_hip_deg\"")) << own;
+  EXPECT_FALSE(has(own, "sensed")) << own;
+  const std::string sensed = lines_of("channel_sensed_hip_deg.png");
+  EXPECT_TRUE(has(sensed, "\"front_sensed_hip_deg\"") && has(sensed, "\"back_sensed_hip_deg\""))
+      << sensed;
+}
+
 TEST(Plot, UnknownChannelAndMissingLogFailCleanly) {
   const std::string dir = short_run("examples/bound_open_loop.lua", 0.1, "plot_bad");
   CliResult r = scoutsim("plot " + dir + " --channel warp_factor");

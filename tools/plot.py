@@ -92,7 +92,9 @@ class Log:
         if "t" not in self.columns:
             raise LogError(f"{path}: no time column 't'")
         self.t = self.columns["t"]
-        self.legs = [n[: -len("_hip_deg")] for n in header if n.endswith("_hip_deg")]
+        # A leg's own hip column; <leg>_sensed_hip_deg is the sensor model's reading of it.
+        self.legs = [n[: -len("_hip_deg")] for n in header
+                     if n.endswith("_hip_deg") and not n.endswith("_sensed_hip_deg")]
 
     def has(self, *names):
         return all(n in self.columns for n in names)
@@ -186,7 +188,9 @@ class Figures:
         self.written.append({
             "file": name, "title": title, "run": self.run_title, "fits": fits,
             "panels": [{"title": a.get_title(), "ylabel": a.get_ylabel(),
-                        "xlabel": a.get_xlabel()} for a in panels]})
+                        "xlabel": a.get_xlabel(),
+                        "lines": [l for l in a.get_legend_handles_labels()[1]
+                                  if not l.startswith("_")]} for a in panels]})
         print(path)
 
 
