@@ -13,7 +13,23 @@ struct DoubleSink {
   void whole(long v) { row.push_back(static_cast<double>(v)); }
 };
 
+// Records each value's kind instead of the value.
+struct KindSink {
+  std::vector<bool>& is_whole;
+  void number(double) { is_whole.push_back(false); }
+  void whole(long) { is_whole.push_back(true); }
+};
+
 }  // namespace
+
+std::vector<bool> log_whole_columns(const State& state, const Model& model, LogColumns groups,
+                                    size_t channel_count) {
+  std::vector<bool> is_whole;
+  KindSink sink{is_whole};
+  visit_log_row(state, model, groups, sink);
+  is_whole.insert(is_whole.end(), channel_count, false);
+  return is_whole;
+}
 
 std::vector<std::string> log_channels(const Command& first) {
   std::vector<std::string> names;

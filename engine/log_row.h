@@ -23,6 +23,12 @@ std::vector<std::string> log_channels(const Command& first);
 std::vector<std::string> log_columns(const Model& model, LogColumns groups,
                                      const std::vector<std::string>& channels);
 
+// Which of log_columns are whole numbers (phases, stance and contact flags, counts):
+// log.csv prints those without decimals. Controller channels are not (a channel the
+// command lacks is NaN). `state` is any state of the run (only its shape is read).
+std::vector<bool> log_whole_columns(const State& state, const Model& model, LogColumns groups,
+                                    size_t channel_count);
+
 // Appends one row's values to `row` in the order of log_columns (integers as doubles;
 // a channel the command lacks is NaN, as in log.csv).
 void append_log_row(const State& state, const Model& model, LogColumns groups, const Command& cmd,

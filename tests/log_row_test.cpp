@@ -69,6 +69,50 @@ TEST(LogRow, EqualsLogCsvAtItsPrecision) { expect_equal_to_log_csv(false); }
 
 TEST(LogRow, EqualsLogCsvWithEveryColumnToo) { expect_equal_to_log_csv(true); }
 
+// The whole-number columns (the Python module hands them over as integers): log.csv
+// prints them without decimals in every row, and they are the phases and flags.
+TEST(LogRow, WholeColumnsArePhasesAndFlagsThatLogCsvPrintsAsIntegers) {
+  for (const bool log_all : {false, true}) {
+    Scenario sc = load_scenario("examples/bound_closed_loop_slip.lua");
+    sc.duration_s = 0.3;
+    sc.log_all = log_all;
+    const std::string dir = test::temp_dir("log_row_whole");
+    const Model model = load_model(sc.model_path, sc.model_path);
+    auto controller =
+        make_lua_controller(sc.controller_path, sc.params, static_cast<long long>(sc.seed));
+    std::vector<bool> whole;
+    RunOptions opt;
+    opt.out_dir = dir;
+    opt.on_log = [&](const State& s, const Command& cmd) {
+      if (whole.empty())
+        whole = log_whole_columns(s, model, log_columns_for(sc), log_channels(cmd).size());
+    };
+    run_scenario(sc, model, *controller, opt);
+    std::stringstream text(test::read_file(dir + "/log.csv"));
+    std::string line;
+    std::getline(text, line);
+    std::vector<std::string> header;
+    std::stringstream hs(line);
+    for (std::string c; std::getline(hs, c, ',');) header.push_back(c);
+    ASSERT_EQ(whole.size(), header.size());
+    for (int r = 0; std::getline(text, line); ++r) {
+      std::stringstream row(line);
+      size_t c = 0;
+      for (std::string cell; std::getline(row, cell, ','); ++c)
+        if (whole[c])
+          ASSERT_EQ(cell.find_first_of(".en"), std::string::npos)
+              << "row " << r << " " << header[c] << ": " << cell;
+    }
+    std::vector<std::string> named;
+    for (size_t c = 0; c < header.size(); ++c)
+      if (whole[c]) named.push_back(header[c]);
+    for (const char* want : {"body_contact", "front_phase", "front_stance", "back_toe_contact"})
+      EXPECT_NE(std::find(named.begin(), named.end(), want), named.end()) << want;
+    for (const char* measured : {"t", "x", "pitch_deg", "front_cmd_nm", "front_len_m"})
+      EXPECT_EQ(std::find(named.begin(), named.end(), measured), named.end()) << measured;
+  }
+}
+
 TEST(LogRow, ChannelsAreSortedAndAMissingOneIsNaN) {
   Command first;
   first.channels = {{"b", 1}, {"a", 2}};

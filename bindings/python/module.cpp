@@ -39,6 +39,7 @@ struct Outcome {
   std::string summary_json;  // summary.json's text
   std::vector<std::string> columns;
   std::vector<double> values;  // row after row, columns.size() per row
+  std::vector<bool> whole;     // per column: a whole number (log_whole_columns)
   PendingPythonError python_error;
 };
 
@@ -81,6 +82,7 @@ void simulate(const std::string& path, const std::vector<std::string>& sets,
     if (o.columns.empty()) {
       channels = log_channels(cmd);
       o.columns = log_columns(r.model, groups, channels);
+      o.whole = log_whole_columns(s, r.model, groups, channels.size());
     }
     append_log_row(s, r.model, groups, cmd, channels, o.values);
   };
@@ -139,7 +141,9 @@ py::tuple run(const std::string& path, const std::vector<std::string>& sets,
   }
   if (o.python_error.set()) o.python_error.raise();
   py::object summary = o.has_summary ? py::object(py::str(o.summary_json)) : py::object(py::none());
-  return py::make_tuple(o.kind, o.message, summary, o.columns, log_array(o));
+  std::vector<bool> whole = o.whole;
+  whole.resize(o.columns.size(), false);  // no row logged: nothing to convert
+  return py::make_tuple(o.kind, o.message, summary, o.columns, log_array(o), whole);
 }
 
 }  // namespace
@@ -151,5 +155,5 @@ PYBIND11_MODULE(_scoutsim, m) {
   m.def("run", &scout::run, py::arg("scenario"), py::arg("sets"), py::arg("out_dir"),
         py::arg("check_signals"),
         "Runs a scenario; returns (error kind, message, summary.json text or None, "
-        "column names, log as a columns x rows array).");
+        "column names, log as a columns x rows array, per column: a whole number).");
 }

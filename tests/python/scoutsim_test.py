@@ -86,6 +86,14 @@ class RunTest(unittest.TestCase):
             self.assertEqual(column.shape, (1000,), name)
             self.assertTrue(equal_as_printed(column, columns[i]), name)
 
+    def test_phases_flags_and_counts_are_integers(self):
+        # As log.csv prints them: without decimals; measured values stay floats.
+        for name in ("body_contact", "front_phase", "front_stance", "back_toe_contact"):
+            self.assertEqual(self.result.log[name].dtype, numpy.int64, name)
+        for name in ("t", "x", "pitch_deg", "front_cmd_nm"):
+            self.assertEqual(self.result.log[name].dtype, numpy.float64, name)
+        self.assertTrue(set(self.result.log["front_stance"]) <= {0, 1})
+
     def test_the_set_value_reaches_the_run(self):
         back = self.result.log["back_cmd_nm"]
         default = scoutsim.run(BOUND, duration=1).log["back_cmd_nm"]

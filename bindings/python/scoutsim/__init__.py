@@ -13,6 +13,8 @@ while simulating: runs in threads run in parallel. See README.md, "Python".
 import re
 import threading
 
+import numpy
+
 from . import _scoutsim
 from .sweep import sweep
 
@@ -124,14 +126,17 @@ def run(scenario, set=None, duration=None, out=None):
     Raises a subclass of scoutsim.Error; a Ctrl-C stops the run (KeyboardInterrupt).
     """
     check_signals = threading.current_thread() is threading.main_thread()
-    kind, message, summary_text, columns, data = _scoutsim.run(
+    kind, message, summary_text, columns, data, whole = _scoutsim.run(
         str(scenario), _sets(set, duration), "" if out is None else str(out), check_signals)
     file, line = _where(message)
     if summary_text is None:
         raise _KINDS[kind](message, file=file, line=line)
     import json
     summary = json.loads(summary_text)
-    result = Result(summary, dict(zip(columns, data)), None if out is None else str(out))
+    # Phases, flags and counts as integers, as log.csv prints them.
+    log = {name: column.astype(numpy.int64) if is_whole else column
+           for name, column, is_whole in zip(columns, data, whole)}
+    result = Result(summary, log, None if out is None else str(out))
     if kind:
         raise _KINDS[kind](message, result, file=file, line=line,
                            sim_time_s=summary.get("stopped_at_s"))
