@@ -14,9 +14,9 @@ void check_push(const Push& p, const std::string& source) {
                        " is set but push.t_s is not: say when the push starts");
     return;
   }
-  if (force == impulse)
-    throw ModelError(source + ": push needs push.force_n or push.impulse_ns above 0, not " +
-                     (force ? "both" : "neither"));
+  // Neither is a push of nothing: the baseline row of a sweep over the push's size.
+  if (force && impulse)
+    throw ModelError(source + ": push needs push.force_n or push.impulse_ns, not both");
   if (force && !(p.duration_s > 0))
     throw ModelError(source + ": push.duration_s must be above 0 for push.force_n");
 }

@@ -44,7 +44,8 @@ TEST(Push, AForceActsForItsDurationAndAnImpulseInOneStep) {
 TEST(Push, APushNeedsAForceOrAnImpulseNotBoth) {
   Push p;
   p.t_s = 1;
-  EXPECT_THROW(check_push(p, "s.lua"), ModelError);  // neither
+  EXPECT_NO_THROW(check_push(p, "s.lua"));  // neither: 0 N, a sweep's baseline
+  EXPECT_EQ(push_force_n(p, 1.0, 1e-3).norm(), 0);
   p.force_n = 10;
   p.impulse_ns = 1;
   try {
