@@ -30,12 +30,13 @@ std::vector<PoolJob> make_jobs(const std::string& root, int n) {
   return jobs;
 }
 
-// A stand-in for a run: writes its worker's pid into its folder and says so on
-// stderr; job 3 crashes when asked to; the exit code is the job's number mod 3.
+// A stand-in for a run: says so on stderr, and returns the job's number mod 3. Job 3
+// crashes when asked to: abort(), as a failed ODE assertion does (a SIGSEGV would
+// meet the sanitizer build's own handler, which exits 1 with its report).
 int fake_run(const std::vector<std::string>& args, bool crash) {
   const int i = std::stoi(args.at(1));
   std::fprintf(stderr, "job %d here\n", i);
-  if (crash && i == 3) raise(SIGSEGV);
+  if (crash && i == 3) abort();
   return i % 3;
 }
 
@@ -84,7 +85,7 @@ TEST(RunPool, ACrashEndsOnlyItsRunAndItsWorkerIsReplaced) {
   o.in_process = [](const std::vector<std::string>& args) { return fake_run(args, true); };
   ASSERT_TRUE(run_pool(jobs, o));
   for (size_t i = 0; i < jobs.size(); ++i) {
-    const int code = i == 3 ? 128 + SIGSEGV : static_cast<int>(i % 3);
+    const int code = i == 3 ? 128 + SIGABRT : static_cast<int>(i % 3);
     EXPECT_EQ(status_of(jobs[i]), status_text(code, "job " + std::to_string(i) + " here")) << i;
   }
   fs::remove_all(root);
