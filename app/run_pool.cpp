@@ -41,6 +41,7 @@ std::vector<char*> c_argv(std::vector<std::string>& argv) {
 void default_signals() {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
+  std::signal(SIGPIPE, SIG_DFL);
   sigset_t none;
   sigemptyset(&none);
   sigprocmask(SIG_SETMASK, &none, nullptr);
@@ -227,10 +228,19 @@ void end_workers(std::vector<Worker>& workers, const std::vector<std::string>& s
   workers.clear();
 }
 
+// SIGPIPE ignored while the pool runs: a job sent to a worker that has just died (a
+// Ctrl-C reaches the workers too) must fail the write, not end the sweep unwritten.
+struct PipeSignalIgnored {
+  PipeSignalIgnored() : previous(std::signal(SIGPIPE, SIG_IGN)) {}
+  ~PipeSignalIgnored() { std::signal(SIGPIPE, previous); }
+  void (*previous)(int);
+};
+
 }  // namespace
 
 bool run_pool(const std::vector<PoolJob>& jobs, const PoolOptions& o) {
   if (!o.in_process) throw Error("run_pool: no run function");
+  const PipeSignalIgnored pipe_signal_ignored;
   std::vector<std::string> stderr_files;
   for (const PoolJob& j : jobs) stderr_files.push_back(j.dir + ".stderr");
   std::vector<Worker> workers;

@@ -163,6 +163,29 @@ TEST(RunPool, WorkersEndWhenTheSweepIsKilled) {
   fs::remove_all(root);
 }
 
+// A worker that dies while idle (killed from outside) is replaced; the job the pool
+// then sends it fails to write (EPIPE), where SIGPIPE would have ended the sweep.
+TEST(RunPool, AWorkerKilledWhileIdleIsReplacedAndTheSweepGoesOn) {
+  const std::string root = test::temp_dir("pool_idle_killed");
+  std::vector<PoolJob> jobs = make_jobs(root, 4);
+  for (PoolJob& j : jobs) j.args.push_back(j.dir);
+  PoolOptions o;
+  o.in_process = [](const std::vector<std::string>& args) {
+    fs::create_directories(args.at(2));
+    test::write_file(args.at(2) + "/pid", std::to_string(getpid()));
+    return 0;
+  };
+  o.on_done = [&](const PoolJob& j, int) {
+    if (j.id != "000") return;
+    kill(std::stoi(test::read_file(j.dir + "/pid")), SIGKILL);
+    usleep(100000);  // dead, its pipes closed, not yet reaped
+  };
+  ASSERT_TRUE(run_pool(jobs, o));
+  for (const PoolJob& j : jobs) EXPECT_EQ(status_of(j), status_text(0, "")) << j.id;
+  EXPECT_NE(test::read_file(jobs[0].dir + "/pid"), test::read_file(jobs[1].dir + "/pid"));
+  fs::remove_all(root);
+}
+
 TEST(RunPool, NoRunFunctionIsAnError) {
   EXPECT_THROW(run_pool(make_jobs(test::temp_dir("pool_none"), 1), PoolOptions{}), Error);
 }
