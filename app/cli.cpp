@@ -480,7 +480,7 @@ int cmd_check(const Options& o) {
 
 }  // namespace
 
-int cli_main(const std::vector<std::string>& args) {
+int cli_main(const std::vector<std::string>& args, bool* outputs_not_written) {
   Options o;
   try {
     if (!args.empty() && args[0] == "plot") return cmd_plot({args.begin() + 1, args.end()});
@@ -539,6 +539,10 @@ int cli_main(const std::vector<std::string>& args) {
     return 2;
   } catch (const ScriptError& e) {
     std::cerr << "scoutsim: error: " << e.what() << "\n";
+    return 3;
+  } catch (const OutputError& e) {
+    std::cerr << "scoutsim: error: " << e.what() << "\n";
+    if (outputs_not_written) *outputs_not_written = true;
     return 3;
   } catch (const Error& e) {
     std::cerr << "scoutsim: error: " << e.what() << "\n";

@@ -248,6 +248,14 @@ bool run_pool(const std::vector<PoolJob>& jobs, const PoolOptions& o) {
   auto last_wait = Clock::now();
   const auto finish = [&](long job, int code) {
     const auto i = static_cast<size_t>(job);
+    if (code == o.not_written_code) {
+      std::string why = read_and_remove(stderr_files[i]);
+      why = why.substr(0, why.find('\n'));
+      const std::string prefix = "scoutsim: error: ";
+      if (why.rfind(prefix, 0) == 0) why = why.substr(prefix.size());
+      throw OutputError("run " + jobs[i].id + " could not write its outputs" +
+                        (why.empty() ? std::string() : ": " + why));
+    }
     std::filesystem::create_directories(jobs[i].dir);
     write_run_status(jobs[i].dir, code, read_and_remove(stderr_files[i]));
     ++done;

@@ -30,6 +30,11 @@ struct PoolOptions {
   // gained less than 1.8x from a second core. A run's outputs are the same either way:
   // the same code from the same arguments, with nothing kept between runs.
   InProcessRun in_process;
+  // A run that ends with this code (in_process's own, not a process's) is not a
+  // result: its outputs could not be written. It gets no sweep_run.json (a resumed
+  // sweep runs it again), the workers are ended, and run_pool throws OutputError
+  // naming the run and its first line of stderr. -1: none.
+  int not_written_code = -1;
   // Called in the parent as each run ends (after sweep_run.json is written).
   std::function<void(const PoolJob&, int exit_code)> on_done;
   // Called about every 0.2 s while runs are under way (progress lines).

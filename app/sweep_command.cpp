@@ -186,21 +186,40 @@ int sweep(const SweepOptions& o) {
   ex.stop_requested = signals.flag();
   bool all_ran = false;
   int runner_code = 0;
+  std::string output_error;  // a run's status could not be written (a full disk)
   try {
     all_ran = execute_runs(jobs, ex);
   } catch (const DaskRunnerError& e) {
     runner_code = e.exit_code;
     if (runner_code != 2) std::cerr << "scoutsim: error: " << e.what() << "\n";
+  } catch (const OutputError& e) {
+    output_error = e.what();
+    std::cerr << "scoutsim: error: " << output_error << "\n";
   }
   std::vector<RunRecord> records;
-  for (size_t i = 0; i < plan.values.size(); ++i)
+  size_t finished = 0;
+  for (size_t i = 0; i < plan.values.size(); ++i) {
     records.push_back(read_run(o.out_dir, run_id(i, plan.values.size()), plan.values[i]));
+    finished += records.back().finished;
+  }
+  if (!output_error.empty()) {
+    // The rows so far, if there is room for them; either way the finished runs stay.
+    try {
+      write_text_file(out.partial("results.csv"), results_csv(plan.names, records));
+      out.commit();
+    } catch (const OutputError& e) {
+      std::cerr << "scoutsim: error: " << e.what() << "\n";
+    }
+    std::fprintf(stderr,
+                 "scoutsim: sweep stopped: %zu of %zu runs finished; the same command resumes "
+                 "once %s can be written\n",
+                 finished, records.size(), o.out_dir.c_str());
+    return 3;
+  }
   write_text_file(out.partial("results.csv"), results_csv(plan.names, records));
   out.commit();
   if (runner_code != 0) return runner_code;
   if (!all_ran) {
-    size_t finished = 0;
-    for (const RunRecord& r : records) finished += r.finished;
     std::fprintf(stderr,
                  "scoutsim: sweep stopped: %zu of %zu runs finished, their rows in %s/results.csv; "
                  "the same command resumes\n",

@@ -186,6 +186,32 @@ TEST(RunPool, AWorkerKilledWhileIdleIsReplacedAndTheSweepGoesOn) {
   fs::remove_all(root);
 }
 
+// A run whose outputs could not be written is not a result: no sweep_run.json (a
+// resume runs it again), and the pool stops with an error naming it and why.
+TEST(RunPool, ARunThatCouldNotWriteItsOutputsStopsThePoolUnfinished) {
+  const std::string root = test::temp_dir("pool_not_written");
+  const std::vector<PoolJob> jobs = make_jobs(root, 6);
+  PoolOptions o;
+  o.not_written_code = 125;
+  o.in_process = [](const std::vector<std::string>& args) {
+    if (args.at(1) != "2") return 0;
+    std::fprintf(stderr, "scoutsim: error: cannot write x/log.csv: No space left on device\n");
+    return 125;
+  };
+  try {
+    run_pool(jobs, o);
+    ADD_FAILURE() << "no error";
+  } catch (const OutputError& e) {
+    EXPECT_EQ(
+        std::string(e.what()),
+        "run 002 could not write its outputs: cannot write x/log.csv: No space left on device");
+  }
+  EXPECT_TRUE(run_finished(jobs[0].dir));
+  EXPECT_FALSE(run_finished(jobs[2].dir));
+  EXPECT_FALSE(fs::exists(jobs[2].dir + ".stderr"));
+  fs::remove_all(root);
+}
+
 TEST(RunPool, NoRunFunctionIsAnError) {
   EXPECT_THROW(run_pool(make_jobs(test::temp_dir("pool_none"), 1), PoolOptions{}), Error);
 }

@@ -232,6 +232,33 @@ TEST(SweepCommand, InterruptStopsWithinASecondAndTheSameCommandResumes) {
   EXPECT_EQ(fs::last_write_time(dir + "/runs/0000/sweep_run.json"), kept);
 }
 
+// A disk that fills up during a sweep (a tmpfs of the test's own, in a mount
+// namespace; skipped where that is not allowed) stops it with one line and exit 3, no
+// worker left behind; once there is room the same command resumes and finishes.
+TEST(SweepCommand, AFullDiskStopsTheSweepAndTheSameCommandResumesOnceThereIsRoom) {
+  const std::string dir = test::temp_dir("sweep_full_disk");
+  fs::create_directories(dir);
+  const std::string sweep = std::string(SCOUTSIM_BIN) +
+                            " sweep examples/bound_open_loop.lua --duration 0.05 --quiet "
+                            "--vary stance_torque_back_nm=-45:-6:1 --jobs 2 --out " +
+                            dir + "/sw";
+  const CliResult r = test::shell(
+      "unshare --mount sh -c 'mount -t tmpfs -o size=4M tmpfs " + dir + " || exit 77; " + sweep +
+      " & pid=$!; " + test::wait_for_file(dir + "/sw/runs/0002/sweep_run.json") +
+      "dd if=/dev/zero of=" + dir + "/filler bs=4k 2>/dev/null; wait $pid; echo \"code $?\"; " +
+      "pgrep -f \"^" + SCOUTSIM_BIN + " sweep .*" + dir +
+      "/sw\" >/dev/null && echo \"workers left\"; rm " + dir + "/filler; " + sweep +
+      "; echo \"again $?\"; grep -c \"\\\"ok\\\"\" " + dir + "/sw/results.csv'");
+  if (r.code == 77 || has(r, "unshare:")) GTEST_SKIP() << "no mount namespace: " << r.out;
+  EXPECT_TRUE(has(r, "No space left on device")) << r.out;
+  EXPECT_TRUE(has(r, "code 3")) << r.out;
+  EXPECT_TRUE(has(r, "runs finished; the same command resumes once " + dir + "/sw can be written"))
+      << r.out;
+  EXPECT_FALSE(has(r, "workers left")) << r.out;
+  EXPECT_TRUE(has(r, "again 0\n40\n")) << r.out;  // all 40 runs ok
+  fs::remove_all(dir);
+}
+
 // --dask writes the batch file of the unfinished runs, then starts the runner; a
 // missing runner or an unreachable scheduler is one line and a non-zero exit.
 TEST(SweepCommand, DaskBatchListsTheUnfinishedRunsForTheRunner) {
