@@ -537,15 +537,9 @@ int cli_main(const std::vector<std::string>& args, bool* outputs_not_written) {
     std::cerr << "scoutsim: " << e.what() << "\n"
               << "Run 'scoutsim --help' or 'scoutsim COMMAND --help' for usage.\n";
     return 2;
-  } catch (const ScriptError& e) {
-    std::cerr << "scoutsim: error: " << e.what() << "\n";
-    return 3;
-  } catch (const OutputError& e) {
-    std::cerr << "scoutsim: error: " << e.what() << "\n";
-    if (outputs_not_written) *outputs_not_written = true;
-    return 3;
   } catch (const Error& e) {
     std::cerr << "scoutsim: error: " << e.what() << "\n";
+    if (outputs_not_written && dynamic_cast<const OutputError*>(&e)) *outputs_not_written = true;
     return 3;
   } catch (const std::exception& e) {
     std::cerr << "scoutsim: internal error: " << e.what() << "\n";

@@ -93,15 +93,15 @@ namespace {
 //
 // Each worker is a child forked once that makes run after run in its copy of this
 // process: it reads a job's index from its command pipe, runs it with stdout to
-// /dev/null and stderr to the job's .stderr file, and writes back the index and the
-// exit code. A run that crashes ends only its worker: the parent reads the end of the
-// worker's result pipe, takes the job's exit code from the worker's wait status, and
-// starts another worker.
+// /dev/null and stderr to the job's .stderr file, and writes back the exit code. A run
+// that crashes ends only its worker: the parent reads the end of the worker's result
+// pipe, takes the job's exit code from the worker's wait status, and starts another
+// worker.
 
 struct Worker {
   pid_t pid = -1;
   int command_fd = -1;  // parent -> worker: job indices (uint32)
-  int result_fd = -1;   // worker -> parent: {index, exit code} (2 x int32)
+  int result_fd = -1;   // worker -> parent: the job's exit code (int32)
   long job = -1;        // the job under way, -1 when idle
 };
 
@@ -159,11 +159,10 @@ int run_guarded(const InProcessRun& run, const std::vector<std::string>& args) {
       dup2(err, STDERR_FILENO);
       ::close(err);
     }
-    const int32_t result[2] = {static_cast<int32_t>(i),
-                               err >= 0 ? run_guarded(run, jobs[i].args) : 126};
+    const int32_t code = err >= 0 ? run_guarded(run, jobs[i].args) : 126;
     std::fflush(nullptr);
     dup2(null, STDERR_FILENO);
-    if (!write_all(result_fd, result, sizeof result)) break;
+    if (!write_all(result_fd, &code, sizeof code)) break;
   }
   _exit(0);
 }
@@ -291,17 +290,17 @@ bool run_pool(const std::vector<PoolJob>& jobs, const PoolOptions& o) {
       for (size_t k = workers.size(); k-- > 0;) {
         if (!(fds[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
         Worker& w = workers[k];
-        int32_t result[2];
-        if (read_all(w.result_fd, result, sizeof result)) {
-          if (result[0] == w.job) finish(w.job, result[1]);
+        int32_t code = 0;  // of the job the worker was sent: it makes one at a time
+        if (read_all(w.result_fd, &code, sizeof code)) {
+          if (w.job >= 0) finish(w.job, code);
           w.job = -1;
           continue;
         }
         // The worker ended: a run that crashed (or a worker that could not take a job).
-        const int code = wait_exit_code(w.pid);
+        const int ended_by = wait_exit_code(w.pid);
         ::close(w.command_fd);
         ::close(w.result_fd);
-        if (w.job >= 0 && !(o.stop_requested && o.stop_requested->load())) finish(w.job, code);
+        if (w.job >= 0 && !(o.stop_requested && o.stop_requested->load())) finish(w.job, ended_by);
         workers.erase(workers.begin() + static_cast<long>(k));
       }
     }

@@ -202,22 +202,21 @@ int sweep(const SweepOptions& o) {
     records.push_back(read_run(o.out_dir, run_id(i, plan.values.size()), plan.values[i]));
     finished += records.back().finished;
   }
+  try {
+    write_text_file(out.partial("results.csv"), results_csv(plan.names, records));
+    out.commit();
+  } catch (const OutputError& e) {
+    if (output_error.empty()) throw;
+    // Stopped for want of room: the finished runs stay whether or not their rows fit.
+    std::cerr << "scoutsim: error: " << e.what() << "\n";
+  }
   if (!output_error.empty()) {
-    // The rows so far, if there is room for them; either way the finished runs stay.
-    try {
-      write_text_file(out.partial("results.csv"), results_csv(plan.names, records));
-      out.commit();
-    } catch (const OutputError& e) {
-      std::cerr << "scoutsim: error: " << e.what() << "\n";
-    }
     std::fprintf(stderr,
                  "scoutsim: sweep stopped: %zu of %zu runs finished; the same command resumes "
                  "once %s can be written\n",
                  finished, records.size(), o.out_dir.c_str());
     return 3;
   }
-  write_text_file(out.partial("results.csv"), results_csv(plan.names, records));
-  out.commit();
   if (runner_code != 0) return runner_code;
   if (!all_ran) {
     std::fprintf(stderr,

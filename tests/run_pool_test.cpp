@@ -21,13 +21,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Job i's arguments: {"job", i, its folder}.
 std::vector<PoolJob> make_jobs(const std::string& root, int n) {
   std::vector<PoolJob> jobs;
   for (int i = 0; i < n; ++i) {
     const std::string id = std::to_string(1000 + i).substr(1);
-    jobs.push_back({id, root + "/runs/" + id, {"job", std::to_string(i)}});
+    const std::string dir = root + "/runs/" + id;
+    jobs.push_back({id, dir, {"job", std::to_string(i), dir}});
   }
   return jobs;
+}
+
+// Writes the pid of the worker making the job into the job's folder (its file "pid").
+void note_worker(const std::vector<std::string>& args) {
+  fs::create_directories(args.at(2));
+  test::write_file(args.at(2) + "/pid", std::to_string(getpid()));
 }
 
 // A stand-in for a run: says so on stderr, and returns the job's number mod 3. Job 3
@@ -54,16 +62,12 @@ TEST(RunPool, EveryJobOnceWithItsExitCodeAndStderrMadeByReusedWorkers) {
   PoolOptions o;
   o.jobs = 2;
   o.in_process = [](const std::vector<std::string>& args) {
-    const int i = std::stoi(args.at(1));
-    fs::create_directories(std::string(args.at(2)));
-    test::write_file(args.at(2) + "/pid", std::to_string(getpid()));
-    return fake_run(args, false) + (i == 5 ? 7 : 0);
+    note_worker(args);
+    return fake_run(args, false) + (std::stoi(args.at(1)) == 5 ? 7 : 0);
   };
-  std::vector<PoolJob> with_dirs = jobs;
-  for (PoolJob& j : with_dirs) j.args.push_back(j.dir);
   int done = 0;
   o.on_done = [&](const PoolJob&, int) { ++done; };
-  ASSERT_TRUE(run_pool(with_dirs, o));
+  ASSERT_TRUE(run_pool(jobs, o));
   EXPECT_EQ(done, 12);
   std::set<std::string> pids;
   for (size_t i = 0; i < jobs.size(); ++i) {
@@ -167,12 +171,10 @@ TEST(RunPool, WorkersEndWhenTheSweepIsKilled) {
 // then sends it fails to write (EPIPE), where SIGPIPE would have ended the sweep.
 TEST(RunPool, AWorkerKilledWhileIdleIsReplacedAndTheSweepGoesOn) {
   const std::string root = test::temp_dir("pool_idle_killed");
-  std::vector<PoolJob> jobs = make_jobs(root, 4);
-  for (PoolJob& j : jobs) j.args.push_back(j.dir);
+  const std::vector<PoolJob> jobs = make_jobs(root, 4);
   PoolOptions o;
   o.in_process = [](const std::vector<std::string>& args) {
-    fs::create_directories(args.at(2));
-    test::write_file(args.at(2) + "/pid", std::to_string(getpid()));
+    note_worker(args);
     return 0;
   };
   o.on_done = [&](const PoolJob& j, int) {
