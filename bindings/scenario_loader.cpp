@@ -9,6 +9,7 @@
 #include "bindings/lua_table.h"
 #include "engine/error.h"
 #include "engine/reference_text.h"
+#include "engine/runner.h"
 #include "engine/scenario_fields.h"
 
 namespace fs = std::filesystem;
@@ -119,9 +120,8 @@ void read_events(lua::Table t, Scenario& s) {
     lua::Table set = e.table("set");
     for (const std::string& name : set.keys()) {
       if (name.rfind("push.", 0) == 0) set.fail(name, "is not for events: push.t_s times the push");
-      // Only these act on a run under way (engine/runner.cpp, apply_event); any other
-      // setting would reach the controller as a parameter and change nothing.
-      if (find_setting(name) && name != "friction" && name.rfind("native.", 0) != 0)
+      // Any other setting would reach the controller as a parameter and change nothing.
+      if (find_setting(name) && !event_acts_on_simulator(name))
         set.fail(name,
                  "cannot change during a run: an event sets native.*, friction or a controller "
                  "parameter");

@@ -57,14 +57,18 @@ SimConfig sim_config(const Scenario& sc, const Model& model) {
 
 }  // namespace
 
+bool event_acts_on_simulator(const std::string& name) {
+  return name == "friction" || name.rfind("native.", 0) == 0;
+}
+
 void apply_event(const ScenarioEvent& e, Simulator& sim, Controller& controller) {
-  std::string error;
-  if (e.name.rfind("native.", 0) == 0) {
-    if (!set_native_value(sim.native(), e.name, e.value, error)) throw Error(error);
+  if (!event_acts_on_simulator(e.name)) {
+    controller.set_param(e.name.rfind("params.", 0) == 0 ? e.name.substr(7) : e.name, e.value);
   } else if (e.name == "friction") {
     sim.set_ground_friction(std::get<double>(e.value));
   } else {
-    controller.set_param(e.name.rfind("params.", 0) == 0 ? e.name.substr(7) : e.name, e.value);
+    std::string error;
+    if (!set_native_value(sim.native(), e.name, e.value, error)) throw Error(error);
   }
 }
 

@@ -47,6 +47,10 @@ void check_setup(const Scenario& scenario, const Model& model);
 // controller. Throws Error for a bad native value.
 void apply_event(const ScenarioEvent& event, Simulator& sim, Controller& controller);
 
+// True for the settings an event changes in the simulator during a run (native.* and
+// friction); apply_event hands any other name to the controller as a parameter.
+bool event_acts_on_simulator(const std::string& name);
+
 // The failure detector's settings for a run of `scenario`: a sequence that states its
 // final posture lies down on purpose; the pitch bound is resolved here once.
 FailureConfig failure_config(const Scenario& scenario, const Model& model);
