@@ -98,10 +98,12 @@ TEST(LogRow, WholeColumnsArePhasesAndFlagsThatLogCsvPrintsAsIntegers) {
     for (int r = 0; std::getline(text, line); ++r) {
       std::stringstream row(line);
       size_t c = 0;
-      for (std::string cell; std::getline(row, cell, ','); ++c)
-        if (whole[c])
+      for (std::string cell; std::getline(row, cell, ','); ++c) {
+        if (whole[c]) {
           ASSERT_EQ(cell.find_first_of(".en"), std::string::npos)
               << "row " << r << " " << header[c] << ": " << cell;
+        }
+      }
     }
     std::vector<std::string> named;
     for (size_t c = 0; c < header.size(); ++c)

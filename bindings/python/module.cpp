@@ -112,7 +112,10 @@ void simulate(const std::string& path, const std::vector<std::string>& sets,
   }
   o.has_summary = true;
   o.summary_json = summary_json(s);
-  if (o.columns.empty()) o.columns = log_columns(r.model, groups, {});
+  if (o.columns.empty()) {  // no row logged: the header alone, nothing to convert
+    o.columns = log_columns(r.model, groups, {});
+    o.whole.assign(o.columns.size(), false);
+  }
   if (s.diverged) {
     o.kind = "divergence";
     o.message = s.error;
@@ -141,9 +144,7 @@ py::tuple run(const std::string& path, const std::vector<std::string>& sets,
   }
   if (o.python_error.set()) o.python_error.raise();
   py::object summary = o.has_summary ? py::object(py::str(o.summary_json)) : py::object(py::none());
-  std::vector<bool> whole = o.whole;
-  whole.resize(o.columns.size(), false);  // no row logged: nothing to convert
-  return py::make_tuple(o.kind, o.message, summary, o.columns, log_array(o), whole);
+  return py::make_tuple(o.kind, o.message, summary, o.columns, log_array(o), o.whole);
 }
 
 }  // namespace
