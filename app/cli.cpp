@@ -480,7 +480,7 @@ int cmd_check(const Options& o) {
 
 }  // namespace
 
-int cli_main(const std::vector<std::string>& args, bool* outputs_not_written) {
+int cli_main(const std::vector<std::string>& args, std::string* output_error) {
   Options o;
   try {
     if (!args.empty() && args[0] == "plot") return cmd_plot({args.begin() + 1, args.end()});
@@ -539,7 +539,7 @@ int cli_main(const std::vector<std::string>& args, bool* outputs_not_written) {
     return 2;
   } catch (const Error& e) {
     std::cerr << "scoutsim: error: " << e.what() << "\n";
-    if (outputs_not_written && dynamic_cast<const OutputError*>(&e)) *outputs_not_written = true;
+    if (output_error && dynamic_cast<const OutputError*>(&e)) *output_error = e.what();
     return 3;
   } catch (const std::exception& e) {
     std::cerr << "scoutsim: internal error: " << e.what() << "\n";

@@ -93,7 +93,7 @@ namespace {
 //
 // Each worker is a child forked once that makes run after run in its copy of this
 // process: it reads a job's index from its command pipe, runs it with stdout to
-// /dev/null and stderr to the job's .stderr file, and writes back the exit code. A run
+// /dev/null and stderr to the job's .stderr file, and writes back its RunResult. A run
 // that crashes ends only its worker: the parent reads the end of the worker's result
 // pipe, takes the job's exit code from the worker's wait status, and starts another
 // worker.
@@ -101,7 +101,8 @@ namespace {
 struct Worker {
   pid_t pid = -1;
   int command_fd = -1;  // parent -> worker: job indices (uint32)
-  int result_fd = -1;   // worker -> parent: the job's exit code (int32)
+  int result_fd = -1;   // worker -> parent: the job's exit code (int32), then its
+                        // not_written (uint32 size, bytes)
   long job = -1;        // the job under way, -1 when idle
 };
 
@@ -129,9 +130,9 @@ bool write_all(int fd, const void* data, size_t size) {
   return true;
 }
 
-// One run inside a worker; its exit code. Exceptions cannot leave a run made by
-// cli_main, but a worker must not die of one that does.
-int run_guarded(const InProcessRun& run, const std::vector<std::string>& args) {
+// One run inside a worker. Exceptions cannot leave a run made by cli_main, but a
+// worker must not die of one that does.
+RunResult run_guarded(const InProcessRun& run, const std::vector<std::string>& args) {
   try {
     return run(args);
   } catch (const std::exception& e) {
@@ -159,10 +160,15 @@ int run_guarded(const InProcessRun& run, const std::vector<std::string>& args) {
       dup2(err, STDERR_FILENO);
       ::close(err);
     }
-    const int32_t code = err >= 0 ? run_guarded(run, jobs[i].args) : 126;
+    const RunResult r = err >= 0 ? run_guarded(run, jobs[i].args) : RunResult(126);
     std::fflush(nullptr);
     dup2(null, STDERR_FILENO);
-    if (!write_all(result_fd, &code, sizeof code)) break;
+    const int32_t code = r.exit_code;
+    const auto why_size = static_cast<uint32_t>(r.not_written.size());
+    if (!write_all(result_fd, &code, sizeof code) ||
+        !write_all(result_fd, &why_size, sizeof why_size) ||
+        !write_all(result_fd, r.not_written.data(), why_size))
+      break;
   }
   _exit(0);
 }
@@ -245,20 +251,15 @@ bool run_pool(const std::vector<PoolJob>& jobs, const PoolOptions& o) {
   std::vector<Worker> workers;
   size_t next = 0, done = 0;
   auto last_wait = Clock::now();
-  const auto finish = [&](long job, int code) {
+  const auto finish = [&](long job, const RunResult& r) {
     const auto i = static_cast<size_t>(job);
-    if (code == o.not_written_code) {
-      std::string why = read_and_remove(stderr_files[i]);
-      why = why.substr(0, why.find('\n'));
-      const std::string prefix = "scoutsim: error: ";
-      if (why.rfind(prefix, 0) == 0) why = why.substr(prefix.size());
-      throw OutputError("run " + jobs[i].id + " could not write its outputs" +
-                        (why.empty() ? std::string() : ": " + why));
-    }
+    const std::string stderr_text = read_and_remove(stderr_files[i]);
+    if (!r.not_written.empty())
+      throw OutputError("run " + jobs[i].id + " could not write its outputs: " + r.not_written);
     std::filesystem::create_directories(jobs[i].dir);
-    write_run_status(jobs[i].dir, code, read_and_remove(stderr_files[i]));
+    write_run_status(jobs[i].dir, r.exit_code, stderr_text);
     ++done;
-    if (o.on_done) o.on_done(jobs[i], code);
+    if (o.on_done) o.on_done(jobs[i], r.exit_code);
   };
   // An error in the parent (a sweep_run.json that cannot be written: a full disk)
   // ends the workers before it leaves, as a stop does.
@@ -290,9 +291,16 @@ bool run_pool(const std::vector<PoolJob>& jobs, const PoolOptions& o) {
       for (size_t k = workers.size(); k-- > 0;) {
         if (!(fds[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
         Worker& w = workers[k];
-        int32_t code = 0;  // of the job the worker was sent: it makes one at a time
-        if (read_all(w.result_fd, &code, sizeof code)) {
-          if (w.job >= 0) finish(w.job, code);
+        // The result of the job the worker was sent: it makes one at a time.
+        int32_t code = 0;
+        uint32_t why_size = 0;
+        if (read_all(w.result_fd, &code, sizeof code) &&
+            read_all(w.result_fd, &why_size, sizeof why_size)) {
+          RunResult r(code);
+          r.not_written.resize(why_size);
+          if (why_size > 0 && !read_all(w.result_fd, r.not_written.data(), why_size))
+            r.not_written = "(its worker ended while saying why)";
+          if (w.job >= 0) finish(w.job, r);
           w.job = -1;
           continue;
         }

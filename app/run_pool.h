@@ -17,9 +17,18 @@ struct PoolJob {
   std::vector<std::string> args;  // after the program: {"run", SCENARIO, ...}
 };
 
-// A run made inside a worker: `args` as after the program's name; returns the exit
-// code.
-using InProcessRun = std::function<int(const std::vector<std::string>& args)>;
+// What a run made inside a worker gives back.
+struct RunResult {
+  RunResult(int code = 0) : exit_code(code) {}  // a plain exit code converts
+  int exit_code = 0;
+  // Not empty: the run is not a result, its outputs could not be written (a full
+  // disk), and this says why in one line. It comes back over the worker's pipe, so it
+  // is not lost when the disk has no room for the run's stderr either.
+  std::string not_written;
+};
+
+// A run made inside a worker: `args` as after the program's name.
+using InProcessRun = std::function<RunResult(const std::vector<std::string>& args)>;
 
 struct PoolOptions {
   int jobs = 1;  // workers, so runs at once
@@ -29,12 +38,10 @@ struct PoolOptions {
   // libraries, page faults), kernel work that scaled 1.25x on 2 cores, so short runs
   // gained less than 1.8x from a second core. A run's outputs are the same either way:
   // the same code from the same arguments, with nothing kept between runs.
+  // A run whose RunResult says its outputs were not written gets no sweep_run.json (a
+  // resumed sweep runs it again), the workers are ended, and run_pool throws
+  // OutputError naming the run and why.
   InProcessRun in_process;
-  // A run that ends with this code (in_process's own, not a process's) is not a
-  // result: its outputs could not be written. It gets no sweep_run.json (a resumed
-  // sweep runs it again), the workers are ended, and run_pool throws OutputError
-  // naming the run and its first line of stderr. -1: none.
-  int not_written_code = -1;
   // Called in the parent as each run ends (after sweep_run.json is written).
   std::function<void(const PoolJob&, int exit_code)> on_done;
   // Called about every 0.2 s while runs are under way (progress lines).

@@ -222,15 +222,12 @@ bool execute_runs(const std::vector<PoolJob>& jobs, ExecOptions& o) {
   po.stop_requested = o.stop_requested;
   po.on_done = [&](const PoolJob& j, int) { progress.run_done(j.id); };
   po.on_wait = [&] { progress.tick(); };
-  // 125: a worker's code for a run whose outputs could not be written (no process
-  // exits with it: workers report codes over their pipe).
-  constexpr int kNotWritten = 125;
   po.in_process = [](const std::vector<std::string>& args) {
-    bool not_written = false;
-    const int code = cli_main(args, &not_written);
-    return not_written ? kNotWritten : code;
+    std::string output_error;
+    RunResult r(cli_main(args, &output_error));
+    r.not_written = output_error;
+    return r;
   };
-  po.not_written_code = kNotWritten;
   return run_pool(jobs, po);
 }
 

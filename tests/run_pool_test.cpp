@@ -194,11 +194,12 @@ TEST(RunPool, ARunThatCouldNotWriteItsOutputsStopsThePoolUnfinished) {
   const std::string root = test::temp_dir("pool_not_written");
   const std::vector<PoolJob> jobs = make_jobs(root, 6);
   PoolOptions o;
-  o.not_written_code = 125;
   o.in_process = [](const std::vector<std::string>& args) {
-    if (args.at(1) != "2") return 0;
-    std::fprintf(stderr, "scoutsim: error: cannot write x/log.csv: No space left on device\n");
-    return 125;
+    RunResult r;
+    if (args.at(1) != "2") return r;
+    r.exit_code = 3;
+    r.not_written = "cannot write x/log.csv: No space left on device";
+    return r;
   };
   try {
     run_pool(jobs, o);
